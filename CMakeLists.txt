@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(pltrack VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the tracker is meant to be fast, and tests run the same build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON)   # __int128 for exact moment sums
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PLTRACK_WERROR "Treat warnings as errors" OFF)
+option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PLTRACK_BUILD_TESTS "Build the tests" ON)
+option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
+
+# -ffp-contract=off: no fused multiply-add may change a floating-point
+# decision between builds or between the host code paths of the two backends.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(PLTRACK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(PLTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# Everything includes from the project root: "reference/tracker.hpp", "io/reader.hpp".
+set(PLTRACK_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(io)
+add_subdirectory(reference)
+add_subdirectory(pipeline)
+add_subdirectory(apps)
+
+if(PLTRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PLTRACK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,71 @@
+// pltrack track: run the tracker over an event file.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "apps/commands.hpp"
+#include "apps/common.hpp"
+#include "pipeline/track_run.hpp"
+
+namespace pltrack::cli {
+
+Params take_params(Args& args) {
+  Params p;
+  if (auto file = args.value("--params")) {
+    std::ifstream in(*file);
+    if (!in) throw UsageError("cannot read --params file " + *file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    apply_params_json(p, ss.str(), *file);
+  }
+  for (const std::string& kv : args.values("--set")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--set expects name=value, got \"" + kv + "\"");
+    set_param(p, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (args.flag("--no-hibernation")) p.hibernation = false;
+  p.validate();
+  return p;
+}
+
+int cmd_track(Args& args) {
+  TrackOptions o;
+  o.reader = take_reader_options(args);
+  o.params = take_params(args);
+  o.backend = args.value("--backend").value_or("reference");
+  if (auto b = args.value("--batch")) {
+    try {
+      const long long n = std::stoll(*b);
+      if (n < 1) throw UsageError("--batch must be >= 1");
+      o.batch = static_cast<std::size_t>(n);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --batch \"" + *b + "\"");
+    }
+  }
+  if (auto d = args.value("--device")) o.device = std::stoi(*d);
+  o.tracks_path = args.value("--tracks").value_or("");
+  o.labels_path = args.value("--labels").value_or("");
+  o.summary_path = args.value("--summary").value_or("");
+  const bool quiet = args.flag("--quiet");
+  o.input = args.positionals(1, 1)[0];
+
+  const TrackFigures f = run_track(o);
+  if (!quiet) {
+    std::fprintf(stderr,
+                 "%s: %llu events, %llu passed the filter, %llu lines with ID, lifetime mean %.3f s / median %.3f s; "
+                 "%.3f s wall, %.0f events/s (%s backend)\n",
+                 o.input.c_str(), static_cast<unsigned long long>(f.events),
+                 static_cast<unsigned long long>(f.passed_filter), static_cast<unsigned long long>(f.lines_with_id),
+                 f.mean_lifetime_s, f.median_lifetime_s, f.wall_s, f.events_per_s, o.backend.c_str());
+  }
+  return 0;
+}
+
+int cmd_params(Args& args) {
+  const Params p = take_params(args);
+  args.positionals(0, 0);
+  for (const ParamInfo& i : list_params(p)) std::printf("%-26s %-10s %s\n", i.name.c_str(), i.value.c_str(), i.help.c_str());
+  return 0;
+}
+
+}  // namespace pltrack::cli

@@ -1,0 +1,68 @@
+// pltrack: track straight lines (power lines) in event-camera streams.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "io/input_error.hpp"
+
+namespace pltrack::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
+     "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
+    {"track", "pltrack track FILE [--sensor S] [--backend reference] [--no-hibernation] [--params F.json] "
+              "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
+     "run the line tracker over an event file", cmd_track},
+    {"params", "pltrack params [--params F.json] [--set name=value]...",
+     "list every tracker parameter with its value and meaning", cmd_params},
+};
+
+void print_help() {
+  std::printf(
+      "pltrack: tracks straight lines (power lines) in event-camera streams.\n\n"
+      "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details)\n\ncommands:\n");
+  for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
+  std::printf(
+      "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin); the format is\n"
+      "detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
+}
+
+}  // namespace
+}  // namespace pltrack::cli
+
+int main(int argc, char** argv) {
+  using namespace pltrack::cli;
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
+    print_help();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  for (const auto& c : kCommands) {
+    if (name != c.name) continue;
+    std::vector<std::string> rest(argv + 2, argv + argc);
+    for (const auto& a : rest) {
+      if (a == "--help" || a == "-h") {
+        std::printf("usage: %s\n\n%s\n", c.usage, c.summary);
+        return 0;
+      }
+    }
+    try {
+      Args args(std::move(rest));
+      return c.run(args);
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "pltrack %s: %s\nusage: %s\n", c.name, e.what(), c.usage);
+      return 2;
+    } catch (const pltrack::io::InputError& e) {
+      std::fprintf(stderr, "pltrack %s: error: %s\n", c.name, e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pltrack %s: error: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "pltrack: unknown command \"%s\" (pltrack --help lists them)\n", name.c_str());
+  return 2;
+}

@@ -1,0 +1,151 @@
+#include "io/binary_format.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "io/file.hpp"
+#include "io/validator.hpp"
+
+namespace pltrack::io {
+namespace {
+
+void put_le(unsigned char* p, std::uint64_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
+}
+std::uint64_t get_le(const unsigned char* p, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v |= std::uint64_t{p[i]} << (8 * i);
+  return v;
+}
+
+constexpr std::size_t kChunkEvents = 1 << 16;
+
+class BinaryReader final : public EventReader {
+ public:
+  BinaryReader(const std::string& path, const ReaderOptions& options)
+      : file_(path), validator_(path, SensorSize{}, options.drop_invalid) {
+    unsigned char h[kBinaryHeaderBytes];
+    if (!file_.read_exact(h, sizeof h)) {
+      validator_.fail("byte " + std::to_string(file_.offset()), "truncated header (24 bytes expected)");
+    }
+    if (std::memcmp(h, kBinaryMagic, 8) != 0) validator_.fail("byte 0", "not a pltrack binary event file (bad magic)");
+    SensorSize s{static_cast<int>(get_le(h + 8, 2)), static_cast<int>(get_le(h + 10, 2))};
+    if (s.width < 1 || s.width > kBinaryMaxWidth || s.height < 1 || s.height > kBinaryMaxHeight) {
+      validator_.fail("byte 8", "bad sensor size " + std::to_string(s.width) + "x" + std::to_string(s.height));
+    }
+    if (get_le(h + 12, 4) != 0) validator_.fail("byte 12", "unknown flags");
+    t_base_ = static_cast<Micros>(get_le(h + 16, 8));
+    if (t_base_ < -(Micros{1} << 60) || t_base_ > (Micros{1} << 60)) validator_.fail("byte 16", "t_base out of range");
+    validator_.set_sensor(options.sensor.value_or(s));
+    const std::uint64_t body = file_.size() - kBinaryHeaderBytes;
+    if (file_.size() < kBinaryHeaderBytes || body % 8 != 0) {
+      validator_.fail("byte " + std::to_string(kBinaryHeaderBytes + body / 8 * 8),
+                      "truncated event record (file size is not 24 + 8 n bytes)");
+    }
+    buf_.resize(kChunkEvents * 8);
+  }
+
+  bool next_batch(EventBatch& out, std::size_t max_events) override {
+    out.clear();
+    while (out.size() < max_events) {
+      if (pos_ == len_ && !refill()) break;
+      const unsigned char* r = buf_.data() + pos_;
+      const std::uint64_t w = get_le(r, 8);
+      const std::uint64_t record_offset = file_.offset() - (len_ - pos_);
+      pos_ += 8;
+      const Micros t = t_base_ + static_cast<Micros>(w & kBinaryMaxDt);
+      const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
+      const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
+      const auto p = static_cast<std::uint8_t>(w >> 63);
+      if (validator_.accept(t, x, y, [&] { return "byte " + std::to_string(record_offset); })) {
+        out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
+      }
+    }
+    return !out.empty();
+  }
+  SensorSize sensor() const override { return validator_.sensor(); }
+  Format format() const override { return Format::Binary; }
+  const ReadCounts& counts() const override { return validator_.counts(); }
+
+ private:
+  bool refill() {
+    const std::size_t got = file_.read(buf_.data(), buf_.size());
+    if (got % 8 != 0) validator_.fail("byte " + std::to_string(file_.offset() - got % 8), "truncated event record");
+    pos_ = 0;
+    len_ = got;
+    return got > 0;
+  }
+
+  InputFile file_;
+  EventValidator validator_;
+  Micros t_base_ = 0;
+  std::vector<unsigned char> buf_;
+  std::size_t pos_ = 0;
+  std::size_t len_ = 0;
+};
+
+class BinaryWriter final : public EventWriter {
+ public:
+  BinaryWriter(const std::string& path, SensorSize sensor) : file_(path), sensor_(sensor) {
+    if (sensor.width < 1 || sensor.width > kBinaryMaxWidth || sensor.height < 1 || sensor.height > kBinaryMaxHeight) {
+      throw std::runtime_error(path + ": sensor " + std::to_string(sensor.width) + "x" + std::to_string(sensor.height) +
+                               " does not fit the binary format (at most 4096x2048)");
+    }
+  }
+  void write(const EventBatch& b) override {
+    if (b.empty()) return;
+    if (!header_written_) write_header(b.t[0]);
+    buf_.resize(b.size() * 8);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (b.t[i] < last_t_ || b.t[i] - t_base_ > static_cast<Micros>(kBinaryMaxDt) || b.x[i] >= sensor_.width ||
+          b.y[i] >= sensor_.height) {
+        throw std::runtime_error(file_.path() + ": event " + std::to_string(written_ + i) +
+                                 " cannot be stored (outside the sensor, backwards in time, or more than 12 days after the first)");
+      }
+      last_t_ = b.t[i];
+      const std::uint64_t w = static_cast<std::uint64_t>(b.t[i] - t_base_) | (std::uint64_t{b.x[i]} << 40) |
+                              (std::uint64_t{b.y[i]} << 52) | (std::uint64_t{b.p[i] ? 1u : 0u} << 63);
+      put_le(buf_.data() + 8 * i, w, 8);
+    }
+    file_.write(buf_.data(), buf_.size());
+    written_ += b.size();
+  }
+  void finish() override {
+    if (!header_written_) write_header(0);
+    file_.commit();
+  }
+
+ private:
+  void write_header(Micros t_base) {
+    unsigned char h[kBinaryHeaderBytes] = {};
+    std::memcpy(h, kBinaryMagic, 8);
+    put_le(h + 8, static_cast<std::uint64_t>(sensor_.width), 2);
+    put_le(h + 10, static_cast<std::uint64_t>(sensor_.height), 2);
+    put_le(h + 16, static_cast<std::uint64_t>(t_base), 8);
+    file_.write(h, sizeof h);
+    t_base_ = t_base;
+    last_t_ = t_base;
+    header_written_ = true;
+  }
+
+  AtomicOutputFile file_;
+  SensorSize sensor_;
+  bool header_written_ = false;
+  Micros t_base_ = 0;
+  Micros last_t_ = 0;
+  std::uint64_t written_ = 0;
+  std::vector<unsigned char> buf_;
+};
+
+}  // namespace
+
+std::unique_ptr<EventReader> open_binary_reader(const std::string& path, const ReaderOptions& options) {
+  return std::make_unique<BinaryReader>(path, options);
+}
+
+std::unique_ptr<EventWriter> open_binary_writer(const std::string& path, SensorSize sensor) {
+  return std::make_unique<BinaryWriter>(path, sensor);
+}
+
+}  // namespace pltrack::io

@@ -1,0 +1,53 @@
+// One interface for every event file format. Readers stream: they hold a
+// bounded buffer, never the whole file, and hand out events in batches.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "io/input_error.hpp"
+#include "reference/events.hpp"
+
+namespace pltrack::io {
+
+enum class Format { Text, Binary, Evt2, Evt3, Aedat4 };
+
+std::string_view format_name(Format f);
+
+struct ReaderOptions {
+  // An explicit sensor size (command line) overrides the file's header.
+  std::optional<SensorSize> sensor;
+  // Drop events outside the sensor or going backwards in time (counted)
+  // instead of stopping with an error.
+  bool drop_invalid = false;
+};
+
+struct ReadCounts {
+  std::uint64_t dropped_outside = 0;
+  std::uint64_t dropped_backwards = 0;
+};
+
+class EventReader {
+ public:
+  virtual ~EventReader() = default;
+  // Clears `out`, then appends up to `max_events` next events (max_events > 0).
+  // Returns false when the stream is exhausted and `out` stays empty.
+  // Throws InputError naming the file and position on bad input.
+  virtual bool next_batch(EventBatch& out, std::size_t max_events) = 0;
+  virtual SensorSize sensor() const = 0;
+  virtual Format format() const = 0;
+  virtual const ReadCounts& counts() const = 0;
+};
+
+// Looks at the first bytes of the file. Throws InputError for a missing,
+// empty or unrecognised file.
+Format detect_format(const std::string& path);
+
+// Detects the format and opens the matching reader.
+std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOptions& options = {});
+
+}  // namespace pltrack::io

@@ -1,0 +1,201 @@
+#include "io/text_format.hpp"
+
+#include <charconv>
+#include <cstring>
+#include <vector>
+
+#include "io/file.hpp"
+#include "io/validator.hpp"
+
+namespace pltrack::io {
+
+std::optional<Micros> parse_decimal_seconds(std::string_view s) {
+  std::size_t i = 0;
+  Micros seconds = 0;
+  std::size_t int_digits = 0;
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+    // 12 digits of seconds keep every value far inside int64 microseconds.
+    if (++int_digits > 12) return std::nullopt;
+    seconds = seconds * 10 + (s[i] - '0');
+    ++i;
+  }
+  Micros micros = 0;
+  std::size_t frac_digits = 0;
+  bool round_up = false;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+      if (frac_digits < 6) {
+        micros = micros * 10 + (s[i] - '0');
+      } else if (frac_digits == 6) {
+        // The remainder beyond 6 decimals is >= one half exactly when its
+        // first digit is >= 5: halves round up.
+        round_up = s[i] >= '5';
+      }
+      ++frac_digits;
+      ++i;
+    }
+  }
+  if (i != s.size() || int_digits + frac_digits == 0) return std::nullopt;
+  for (std::size_t k = frac_digits; k < 6; ++k) micros *= 10;
+  return seconds * 1'000'000 + micros + (round_up ? 1 : 0);
+}
+
+std::string format_seconds(Micros t) {
+  char buf[40];
+  const bool negative = t < 0;
+  const Micros a = negative ? -t : t;
+  const int n = std::snprintf(buf, sizeof buf, "%s%lld.%06lld", negative ? "-" : "", static_cast<long long>(a / 1'000'000),
+                              static_cast<long long>(a % 1'000'000));
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+namespace {
+
+constexpr std::size_t kChunk = 1 << 20;
+constexpr std::size_t kMaxLine = 4096;
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+class TextReader final : public EventReader {
+ public:
+  TextReader(const std::string& path, const ReaderOptions& options)
+      : file_(path), validator_(path, options.sensor.value_or(SensorSize{}), options.drop_invalid) {
+    buf_.resize(kChunk + kMaxLine);
+  }
+
+  bool next_batch(EventBatch& out, std::size_t max_events) override {
+    out.clear();
+    std::string_view line;
+    while (out.size() < max_events && next_line(line)) {
+      parse_line(line, out);
+    }
+    return !out.empty();
+  }
+  SensorSize sensor() const override { return validator_.sensor(); }
+  Format format() const override { return Format::Text; }
+  const ReadCounts& counts() const override { return validator_.counts(); }
+
+ private:
+  // Hands out the next line (without '\n'), refilling the buffer as needed.
+  bool next_line(std::string_view& line) {
+    for (;;) {
+      const char* start = buf_.data() + begin_;
+      const void* nl = std::memchr(start, '\n', end_ - begin_);
+      if (nl) {
+        const std::size_t len = static_cast<const char*>(nl) - start;
+        line = std::string_view(start, len);
+        begin_ += len + 1;
+        ++line_no_;
+        return true;
+      }
+      if (eof_) {
+        if (begin_ == end_) return false;
+        line = std::string_view(start, end_ - begin_);  // last line without '\n'
+        begin_ = end_;
+        ++line_no_;
+        return true;
+      }
+      if (end_ - begin_ > kMaxLine) {
+        validator_.fail("line " + std::to_string(line_no_ + 1), "line longer than " + std::to_string(kMaxLine) + " bytes");
+      }
+      std::memmove(buf_.data(), start, end_ - begin_);
+      end_ -= begin_;
+      begin_ = 0;
+      const std::size_t got = file_.read(buf_.data() + end_, buf_.size() - end_);
+      if (got == 0) eof_ = true;
+      end_ += got;
+    }
+  }
+
+  void parse_line(std::string_view line, EventBatch& out) {
+    std::size_t i = 0;
+    auto skip_space = [&] {
+      while (i < line.size() && is_space(line[i])) ++i;
+    };
+    auto next_field = [&]() -> std::string_view {
+      skip_space();
+      const std::size_t s = i;
+      while (i < line.size() && !is_space(line[i])) ++i;
+      return line.substr(s, i - s);
+    };
+    skip_space();
+    if (i == line.size() || line[i] == '#') return;  // blank or comment
+    const auto f_t = next_field();
+    const auto f_x = next_field();
+    const auto f_y = next_field();
+    const auto f_p = next_field();
+    skip_space();
+    auto where = [&] { return "line " + std::to_string(line_no_); };
+    if (f_p.empty() || i != line.size()) {
+      validator_.fail(where(), "expected 4 fields \"t x y p\", got \"" + std::string(line.substr(0, 80)) + "\"");
+    }
+    const auto t = parse_decimal_seconds(f_t);
+    if (!t) validator_.fail(where(), "bad timestamp \"" + std::string(f_t) + "\" (decimal seconds expected)");
+    const std::int64_t x = parse_coordinate(f_x, "x");
+    const std::int64_t y = parse_coordinate(f_y, "y");
+    std::uint8_t p = 0;
+    if (f_p == "1") {
+      p = 1;
+    } else if (f_p == "0" || f_p == "-1") {
+      p = 0;
+    } else {
+      validator_.fail(where(), "bad polarity \"" + std::string(f_p) + "\" (0, 1 or -1 expected)");
+    }
+    if (validator_.accept(*t, x, y, where)) {
+      out.push_back(Event{*t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
+    }
+  }
+
+  std::int64_t parse_coordinate(std::string_view f, const char* name) {
+    std::int64_t v = -1;
+    const bool digits_only = !f.empty() && f.find_first_not_of("0123456789") == std::string_view::npos;
+    auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (!digits_only || ec != std::errc() || ptr != f.data() + f.size()) {
+      validator_.fail("line " + std::to_string(line_no_),
+                      std::string("bad ") + name + " coordinate \"" + std::string(f) + "\"");
+    }
+    return v;
+  }
+
+  InputFile file_;
+  EventValidator validator_;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0;
+  std::size_t end_ = 0;
+  bool eof_ = false;
+  std::uint64_t line_no_ = 0;
+};
+
+class TextWriter final : public EventWriter {
+ public:
+  explicit TextWriter(const std::string& path) : file_(path) {}
+  void write(const EventBatch& b) override {
+    std::string out;
+    out.reserve(b.size() * 28);
+    char buf[64];
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const std::string ts = format_seconds(b.t[i]);
+      const int n = std::snprintf(buf, sizeof buf, " %u %u %u\n", b.x[i], b.y[i], b.p[i]);
+      out += ts;
+      out.append(buf, static_cast<std::size_t>(n));
+    }
+    file_.write(out);
+  }
+  void finish() override { file_.commit(); }
+
+ private:
+  AtomicOutputFile file_;
+};
+
+}  // namespace
+
+std::unique_ptr<EventReader> open_text_reader(const std::string& path, const ReaderOptions& options) {
+  return std::make_unique<TextReader>(path, options);
+}
+
+std::unique_ptr<EventWriter> open_text_writer(const std::string& path, SensorSize) {
+  return std::make_unique<TextWriter>(path);
+}
+
+}  // namespace pltrack::io

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "io/input_error.hpp"
+#include "io/reader.hpp"
+
+namespace pltrack::io {
+
+// The checks every reader applies to every decoded event, in one place:
+// coordinates inside the sensor, time never going backwards. `position` is
+// a callable giving "line 12" or "byte 4096", only evaluated on failure.
+class EventValidator {
+ public:
+  EventValidator(std::string file, SensorSize sensor, bool drop_invalid)
+      : file_(std::move(file)), sensor_(sensor), drop_(drop_invalid) {}
+
+  void set_sensor(SensorSize s) { sensor_ = s; }
+  const SensorSize& sensor() const { return sensor_; }
+  const ReadCounts& counts() const { return counts_; }
+  const std::string& file() const { return file_; }
+
+  // Returns true if the event is to be kept (then it is safe to narrow x, y).
+  template <class Position>
+  bool accept(Micros t, std::int64_t x, std::int64_t y, Position&& position) {
+    if (x < 0 || y < 0 || x >= sensor_.width || y >= sensor_.height) {
+      if (drop_) {
+        ++counts_.dropped_outside;
+        return false;
+      }
+      fail(position(), "event at (" + std::to_string(x) + ", " + std::to_string(y) +
+                           ") is outside the " + std::to_string(sensor_.width) + "x" +
+                           std::to_string(sensor_.height) + " sensor");
+    }
+    if (have_last_ && t < last_t_) {
+      if (drop_) {
+        ++counts_.dropped_backwards;
+        return false;
+      }
+      fail(position(), "timestamp " + std::to_string(t) + " us goes backwards (previous " +
+                           std::to_string(last_t_) + " us)");
+    }
+    last_t_ = t;
+    have_last_ = true;
+    return true;
+  }
+
+  [[noreturn]] void fail(const std::string& position, const std::string& what) const {
+    throw InputError(file_ + ": " + position + ": " + what);
+  }
+
+ private:
+  std::string file_;
+  SensorSize sensor_;
+  bool drop_;
+  bool have_last_ = false;
+  Micros last_t_ = 0;
+  ReadCounts counts_;
+};
+
+}  // namespace pltrack::io

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "reference/events.hpp"
+
+namespace pltrack::io {
+
+// Writes events to a file; nothing appears at the path until finish().
+class EventWriter {
+ public:
+  virtual ~EventWriter() = default;
+  virtual void write(const EventBatch& batch) = 0;
+  virtual void finish() = 0;
+};
+
+// Picks the format from the extension: ".txt" text, ".bin" the project's
+// binary format. Throws std::runtime_error for any other extension.
+std::unique_ptr<EventWriter> open_writer(const std::string& path, SensorSize sensor);
+
+}  // namespace pltrack::io

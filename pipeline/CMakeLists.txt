@@ -1,0 +1,6 @@
+add_library(pltrack_pipeline
+  recorder.cpp
+  track_run.cpp
+)
+target_include_directories(pltrack_pipeline PUBLIC ${PLTRACK_ROOT})
+target_link_libraries(pltrack_pipeline PUBLIC pltrack_reference pltrack_io)

@@ -1,0 +1,90 @@
+#include "reference/chain.hpp"
+
+#include <cmath>
+
+#include "reference/geometry.hpp"
+
+namespace pltrack {
+namespace {
+
+bool in_chain(const std::vector<ChainCell>& chain, int x, int y) {
+  for (const ChainCell& c : chain) {
+    if (c.x == x && c.y == y) return true;
+  }
+  return false;
+}
+
+int direction_index(int dx, int dy) {
+  for (int k = 0; k < 8; ++k) {
+    if (kDirX[k] == dx && kDirY[k] == dy) return k;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::vector<ChainCell>& chain) {
+  chain.clear();
+  chain.push_back({e.x, e.y, e.t});
+  const int p = e.p;
+  auto fresh = [&](Micros cell_t) { return e.t - cell_t <= cp.max_age_us; };
+
+  // Step 1: the newest fresh cell of the 3 x 3 window (ties: lowest y, then
+  // lowest x, which is the scan order with a strict comparison).
+  bool found = false;
+  ChainCell best;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const Micros t = u.at_or_never(p, e.x + dx, e.y + dy);
+      if (fresh(t) && (!found || t > best.t)) {
+        best = {e.x + dx, e.y + dy, t};
+        found = true;
+      }
+    }
+  }
+  if (!found) return;
+  chain.push_back(best);
+  int k = direction_index(best.x - e.x, best.y - e.y);
+
+  // Step 2: follow the direction, one cell (or a doubled step over a gap) at a time.
+  while (static_cast<int>(chain.size()) < cp.max_events) {
+    const ChainCell cur = chain.back();
+    const int order[3] = {k, (k + 7) % 8, (k + 1) % 8};
+    bool took = false;
+    for (int scale = 1; scale <= 2 && !took; ++scale) {
+      ChainCell pick;
+      int pick_dir = -1;
+      for (const int j : order) {
+        const int qx = cur.x + scale * kDirX[j];
+        const int qy = cur.y + scale * kDirY[j];
+        const Micros t = u.at_or_never(p, qx, qy);
+        if (!fresh(t) || in_chain(chain, qx, qy)) continue;
+        if (pick_dir < 0 || t > pick.t) {
+          pick = {qx, qy, t};
+          pick_dir = j;
+        }
+      }
+      if (pick_dir >= 0) {
+        chain.push_back(pick);
+        k = pick_dir;  // a doubled step continues in the halved direction
+        took = true;
+      }
+    }
+    if (!took) break;
+  }
+}
+
+bool chain_is_straight(const std::vector<ChainCell>& chain, const ChainParams& cp) {
+  if (static_cast<int>(chain.size()) < cp.min_events) return false;
+  Moments m;
+  for (const ChainCell& c : chain) m.add(c.x, c.y, 0);
+  const LineFit2 fit = fit_line2(m);
+  if (!fit.valid) return false;
+  for (const ChainCell& c : chain) {
+    if (std::abs(fit.kx * (c.x - fit.cx) + fit.ky * (c.y - fit.cy)) > cp.fit_tolerance_px) return false;
+  }
+  return true;
+}
+
+}  // namespace pltrack

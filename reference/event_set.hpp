@@ -1,0 +1,109 @@
+// The events a line or cluster holds, in time order, with their exact
+// moment sums kept up to date on every change.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "reference/events.hpp"
+#include "reference/moments.hpp"
+
+namespace pltrack {
+
+struct PointEvent {
+  Micros t = 0;
+  std::int16_t x = 0;
+  std::int16_t y = 0;
+};
+
+class EventSet {
+ public:
+  explicit EventSet(Micros origin = 0) : origin_(origin) {}
+
+  // Moments are relative to this time, so that t stays small in the fits.
+  Micros origin() const { return origin_; }
+  const Moments& moments() const { return moments_; }
+  std::size_t size() const { return ev_.size() - head_; }
+  bool empty() const { return size() == 0; }
+  const PointEvent* begin() const { return ev_.data() + head_; }
+  const PointEvent* end() const { return ev_.data() + ev_.size(); }
+  Micros newest_t() const { return ev_.back().t; }  // requires !empty()
+
+  // Appends an event no older than the newest one (the per-event path).
+  void push_back(PointEvent e) {
+    ev_.push_back(e);
+    moments_.add(e.x, e.y, e.t - origin_);
+  }
+
+  // Inserts events in any order (a chain's cells); keeps time order.
+  void insert_unsorted(PointEvent e) {
+    auto it = std::upper_bound(ev_.begin() + static_cast<long>(head_), ev_.end(), e.t,
+                               [](Micros t, const PointEvent& p) { return t < p.t; });
+    ev_.insert(it, e);
+    moments_.add(e.x, e.y, e.t - origin_);
+  }
+
+  // Takes all events of `other` (a merge); ties keep this set's events first.
+  void merge_from(const EventSet& other) {
+    std::vector<PointEvent> out;
+    out.reserve(size() + other.size());
+    std::merge(begin(), end(), other.begin(), other.end(), std::back_inserter(out),
+               [](const PointEvent& a, const PointEvent& b) { return a.t < b.t; });
+    for (const PointEvent& e : other) moments_.add(e.x, e.y, e.t - origin_);
+    ev_ = std::move(out);
+    head_ = 0;
+  }
+
+  // Drops events with t < cutoff; returns how many.
+  std::size_t drop_before(Micros cutoff) {
+    std::size_t dropped = 0;
+    while (head_ < ev_.size() && ev_[head_].t < cutoff) {
+      const PointEvent& e = ev_[head_];
+      moments_.remove(e.x, e.y, e.t - origin_);
+      ++head_;
+      ++dropped;
+    }
+    if (head_ > 64 && head_ * 2 > ev_.size()) compact();
+    return dropped;
+  }
+
+  // Number of events with t > cutoff.
+  std::size_t count_after(Micros cutoff) const {
+    const auto it = std::upper_bound(begin(), end(), cutoff, [](Micros t, const PointEvent& p) { return t < p.t; });
+    return static_cast<std::size_t>(end() - it);
+  }
+
+  // Keeps the events for which keep(i, event) is true (i counts from 0 in
+  // time order); returns how many were removed.
+  template <class Keep>
+  std::size_t keep_if(Keep&& keep) {
+    std::size_t w = 0, removed = 0;
+    const std::size_t n = size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const PointEvent e = ev_[head_ + i];
+      if (keep(i, e)) {
+        ev_[w++] = e;
+      } else {
+        moments_.remove(e.x, e.y, e.t - origin_);
+        ++removed;
+      }
+    }
+    ev_.resize(w);
+    head_ = 0;
+    return removed;
+  }
+
+ private:
+  void compact() {
+    ev_.erase(ev_.begin(), ev_.begin() + static_cast<long>(head_));
+    head_ = 0;
+  }
+
+  std::vector<PointEvent> ev_;
+  std::size_t head_ = 0;
+  Moments moments_;
+  Micros origin_ = 0;
+};
+
+}  // namespace pltrack

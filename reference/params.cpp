@@ -1,0 +1,221 @@
+#include "reference/params.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+namespace pltrack {
+namespace {
+
+using Member = std::variant<Micros Params::*, int Params::*, double Params::*, bool Params::*>;
+
+struct Entry {
+  const char* name;
+  Member member;
+  const char* help;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = {
+      {"refractory_same_us", &Params::refractory_same_us, "reject an event this soon after one of the same polarity at its pixel"},
+      {"refractory_opposite_us", &Params::refractory_opposite_us, "... after one of the opposite polarity"},
+      {"neighbourhood_size", &Params::neighbourhood_size, "side of the neighbourhood window (odd, px)"},
+      {"neighbourhood_max_age_us", &Params::neighbourhood_max_age_us, "a neighbour counts if its last event is at most this old"},
+      {"neighbourhood_min_count", &Params::neighbourhood_min_count, "neighbours needed to pass the filter"},
+      {"chain_max_age_us", &Params::chain_max_age_us, "unassigned events at most this old can join a chain"},
+      {"chain_max_events", &Params::chain_max_events, "chain growth stops at this many events"},
+      {"chain_min_events", &Params::chain_min_events, "a chain needs this many events to become a cluster"},
+      {"chain_fit_tolerance_px", &Params::chain_fit_tolerance_px, "every chain event within this distance of its line fit"},
+      {"cluster_add_distance_px", &Params::cluster_add_distance_px, "max distance of an event to a cluster's line"},
+      {"cluster_midpoint_factor", &Params::cluster_midpoint_factor, "max distance to the centroid, in cluster lengths"},
+      {"cluster_merge_angle_deg", &Params::cluster_merge_angle_deg, "clusters matched by one event merge below this angle"},
+      {"cluster_cleanup_age_us", &Params::cluster_cleanup_age_us, "cluster events older than this are dropped at checks"},
+      {"cluster_deletion_age_us", &Params::cluster_deletion_age_us, "a cluster whose newest event is older is deleted"},
+      {"cluster_min_events", &Params::cluster_min_events, "a cluster with fewer events is deleted at checks"},
+      {"promotion_eigenvalue", &Params::promotion_eigenvalue, "promotion needs the smallest (x,y,t_ms) eigenvalue below this"},
+      {"promotion_min_events", &Params::promotion_min_events, "promotion is tried once a cluster holds more events"},
+      {"promotion_min_length_px", &Params::promotion_min_length_px, "promotion waits until the cluster is this long"},
+      {"line_add_distance_px", &Params::line_add_distance_px, "max distance of an event to a line"},
+      {"line_reach_px", &Params::line_reach_px, "a line accepts events up to half its length plus this from its midpoint"},
+      {"init_period_us", &Params::init_period_us, "initialization period of a new line"},
+      {"init_min_length_px", &Params::init_min_length_px, "connected length needed to become ACTIVE"},
+      {"bin_px", &Params::bin_px, "bin size of the connected-length and trim projections"},
+      {"init_max_empty_bins", &Params::init_max_empty_bins, "empty bins a connected run may bridge during initialization"},
+      {"line_merge_angle_deg", &Params::line_merge_angle_deg, "lines merge below this angle ..."},
+      {"line_merge_distance_px", &Params::line_merge_distance_px, "... and this distance of B's midpoint to A's line"},
+      {"hibernation", &Params::hibernation, "enable hibernation (false: the Everding-style baseline)"},
+      {"hibernation_density", &Params::hibernation_density, "events per px within the window below which a line hibernates"},
+      {"hibernation_window_us", &Params::hibernation_window_us, "age window of the hibernation density"},
+      {"max_hibernation_us", &Params::max_hibernation_us, "a line hibernated longer is deleted"},
+      {"line_cleanup_age_us", &Params::line_cleanup_age_us, "events of ACTIVE/INITIALIZING lines older than this are dropped"},
+      {"line_deletion_age_us", &Params::line_deletion_age_us, "an ACTIVE line without a new event for this long is deleted"},
+      {"line_min_length_px", &Params::line_min_length_px, "an ACTIVE line shorter than this is deleted"},
+      {"trim_gap_px", &Params::trim_gap_px, "ACTIVE lines are cut at gaps longer than this"},
+      {"degenerate_normal_xy", &Params::degenerate_normal_xy, "a line fit with n_x^2+n_y^2 below this is degenerate"},
+      {"refit_interval_us", &Params::refit_interval_us, "geometry refresh grid"},
+      {"check_interval_us", &Params::check_interval_us, "periodic check grid (a multiple of the refit interval)"},
+      {"flush_final_check", &Params::flush_final_check, "run one more check tick after the last event"},
+      {"output_initializing", &Params::output_initializing, "also write INITIALIZING lines to the tracks (id -1)"},
+  };
+  return table;
+}
+
+const Entry* find_entry(std::string_view name) {
+  for (const auto& e : entries()) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+template <class T>
+bool parse_number(std::string_view s, T& out) {
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+// Shortest text that reads back to the same double.
+std::string format_double(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string value_text(const Params& p, const Member& m) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = std::remove_cvref_t<decltype(p.*member)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return (p.*member) ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, double>) {
+          return format_double(p.*member);
+        } else {
+          return std::to_string(p.*member);
+        }
+      },
+      m);
+}
+
+}  // namespace
+
+void set_param(Params& p, std::string_view name, std::string_view value) {
+  const Entry* e = find_entry(name);
+  if (!e) throw std::invalid_argument("unknown parameter \"" + std::string(name) + "\" (see `pltrack params`)");
+  const auto bad = [&] {
+    return std::invalid_argument("parameter " + std::string(name) + ": cannot parse value \"" + std::string(value) + "\"");
+  };
+  std::visit(
+      [&](auto member) {
+        using T = std::remove_cvref_t<decltype(p.*member)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          if (value == "true" || value == "1" || value == "on") {
+            p.*member = true;
+          } else if (value == "false" || value == "0" || value == "off") {
+            p.*member = false;
+          } else {
+            throw bad();
+          }
+        } else {
+          T v{};
+          if (!parse_number(value, v)) throw bad();
+          if constexpr (std::is_same_v<T, double>) {
+            if (!std::isfinite(v)) throw bad();
+          }
+          p.*member = v;
+        }
+      },
+      e->member);
+}
+
+void apply_params_json(Params& p, std::string_view json, const std::string& source) {
+  // A flat object of "name": value pairs; values are numbers or true/false.
+  std::size_t i = 0;
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(source + ": byte " + std::to_string(i) + ": " + what);
+  };
+  auto skip_ws = [&] {
+    while (i < json.size() && (json[i] == ' ' || json[i] == '\t' || json[i] == '\n' || json[i] == '\r')) ++i;
+  };
+  skip_ws();
+  if (i >= json.size() || json[i] != '{') fail("expected '{'");
+  ++i;
+  skip_ws();
+  if (i < json.size() && json[i] == '}') return;
+  for (;;) {
+    skip_ws();
+    if (i >= json.size() || json[i] != '"') fail("expected a quoted parameter name");
+    const std::size_t name_start = ++i;
+    while (i < json.size() && json[i] != '"') ++i;
+    if (i >= json.size()) fail("unterminated name");
+    const std::string_view name = json.substr(name_start, i - name_start);
+    ++i;
+    skip_ws();
+    if (i >= json.size() || json[i] != ':') fail("expected ':'");
+    ++i;
+    skip_ws();
+    const std::size_t value_start = i;
+    while (i < json.size() && json[i] != ',' && json[i] != '}' && json[i] != ' ' && json[i] != '\n' && json[i] != '\t' &&
+           json[i] != '\r') {
+      ++i;
+    }
+    try {
+      set_param(p, name, json.substr(value_start, i - value_start));
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+    skip_ws();
+    if (i >= json.size()) fail("expected ',' or '}'");
+    if (json[i] == '}') {
+      ++i;
+      skip_ws();
+      if (i != json.size()) fail("trailing characters after the object");
+      return;
+    }
+    if (json[i] != ',') fail("expected ',' or '}'");
+    ++i;
+  }
+}
+
+std::vector<ParamInfo> list_params(const Params& p) {
+  std::vector<ParamInfo> out;
+  for (const auto& e : entries()) out.push_back({e.name, value_text(p, e.member), e.help});
+  return out;
+}
+
+std::string params_to_json(const Params& p) {
+  std::string out = "{";
+  bool first = true;
+  for (const auto& e : entries()) {
+    if (!first) out += ", ";
+    first = false;
+    out += '"';
+    out += e.name;
+    out += "\": ";
+    out += value_text(p, e.member);
+  }
+  return out + "}";
+}
+
+void Params::validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("invalid parameters: ") + what);
+  };
+  require(refractory_same_us >= 0 && refractory_opposite_us >= 0, "refractory times must be >= 0");
+  require(neighbourhood_size >= 1 && neighbourhood_size % 2 == 1 && neighbourhood_size <= 31,
+          "neighbourhood_size must be odd, 1..31");
+  require(neighbourhood_max_age_us >= 0, "neighbourhood_max_age_us must be >= 0");
+  require(chain_max_events >= 2 && chain_max_events <= 1000, "chain_max_events must be 2..1000");
+  require(chain_min_events >= 2 && chain_min_events <= chain_max_events, "chain_min_events must be 2..chain_max_events");
+  require(cluster_min_events >= 1, "cluster_min_events must be >= 1");
+  require(promotion_min_events >= 2, "promotion_min_events must be >= 2");
+  require(bin_px > 0, "bin_px must be > 0");
+  require(init_max_empty_bins >= 0, "init_max_empty_bins must be >= 0");
+  require(trim_gap_px >= 0, "trim_gap_px must be >= 0");
+  require(line_merge_angle_deg >= 0 && line_merge_angle_deg <= 90, "line_merge_angle_deg must be 0..90");
+  require(cluster_merge_angle_deg >= 0 && cluster_merge_angle_deg <= 90, "cluster_merge_angle_deg must be 0..90");
+  require(refit_interval_us > 0, "refit_interval_us must be > 0");
+  require(check_interval_us > 0 && check_interval_us % refit_interval_us == 0,
+          "check_interval_us must be a positive multiple of refit_interval_us");
+}
+
+}  // namespace pltrack

@@ -1,0 +1,88 @@
+// Every tunable number of the tracker, with the defaults of the spec (§11).
+// Times are integer microseconds (exact comparisons), lengths in pixels.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "reference/events.hpp"
+
+namespace pltrack {
+
+struct Params {
+  // §3 filter
+  Micros refractory_same_us = 8000;
+  Micros refractory_opposite_us = 1000;
+  int neighbourhood_size = 5;  // odd window side, px
+  Micros neighbourhood_max_age_us = 70000;
+  int neighbourhood_min_count = 3;
+  // §6 chain growth
+  Micros chain_max_age_us = 50000;
+  int chain_max_events = 10;
+  int chain_min_events = 7;
+  double chain_fit_tolerance_px = 1.0;
+  // §5 clusters
+  double cluster_add_distance_px = 1.3;
+  double cluster_midpoint_factor = 1.0;
+  double cluster_merge_angle_deg = 15.0;
+  Micros cluster_cleanup_age_us = 50000;
+  Micros cluster_deletion_age_us = 40000;
+  int cluster_min_events = 7;
+  // §9 promotion
+  double promotion_eigenvalue = 1.2;
+  int promotion_min_events = 35;  // promotion needs strictly more events
+  double promotion_min_length_px = 30.0;
+  // §4 lines
+  double line_add_distance_px = 1.8;
+  double line_reach_px = 10.0;
+  // §8 initialization
+  Micros init_period_us = 90000;
+  double init_min_length_px = 70.0;
+  double bin_px = 2.0;
+  int init_max_empty_bins = 1;  // "never two consecutive empty bins"
+  // §8 merging
+  double line_merge_angle_deg = 8.0;
+  double line_merge_distance_px = 3.5;
+  // §7 / §8 hibernation
+  bool hibernation = true;
+  double hibernation_density = 0.08;  // events per px
+  Micros hibernation_window_us = 25000;
+  Micros max_hibernation_us = 1000000;
+  // §8 line maintenance
+  Micros line_cleanup_age_us = 50000;
+  Micros line_deletion_age_us = 200000;
+  double line_min_length_px = 30.0;
+  double trim_gap_px = 10.0;
+  // §7 degenerate fit threshold on n_x^2 + n_y^2
+  double degenerate_normal_xy = 1e-6;
+  // §2 time grid
+  Micros refit_interval_us = 5000;
+  Micros check_interval_us = 20000;
+  bool flush_final_check = false;
+  // §10 output
+  bool output_initializing = false;
+
+  // Throws std::invalid_argument naming the parameter if a value is out of range.
+  void validate() const;
+};
+
+// Name-based access, for --set and --params files.
+// Throws std::invalid_argument for an unknown name or an unparsable value.
+void set_param(Params& p, std::string_view name, std::string_view value);
+
+// Applies a flat JSON object {"name": number-or-bool, ...}.
+void apply_params_json(Params& p, std::string_view json, const std::string& source_name);
+
+struct ParamInfo {
+  std::string name;
+  std::string value;  // current value as text
+  std::string help;
+};
+std::vector<ParamInfo> list_params(const Params& p);
+
+// All parameters as one JSON object (for summaries and reproducibility).
+std::string params_to_json(const Params& p);
+
+}  // namespace pltrack

@@ -1,0 +1,28 @@
+// The reference backend: every verdict computed by the scalar rule
+// functions, event after event. Single-threaded, the oracle.
+#pragma once
+
+#include <vector>
+
+#include "reference/backend.hpp"
+#include "reference/sae_filter.hpp"
+
+namespace pltrack {
+
+// The match step for one filtered event against the current state: every
+// line (§4), and when no line matches, every live cluster (§5).
+// `matches` receives the matching cluster indices.
+MatchVerdict match_event(const TrackerCore& core, const Event& e, std::vector<int>& matches);
+
+class ReferenceBackend final : public Backend {
+ public:
+  ReferenceBackend(SensorSize sensor, const Params& params) : filter_(sensor, params) {}
+  std::string name() const override { return "reference"; }
+  void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
+
+ private:
+  SaeFilter filter_;
+  std::vector<int> cluster_matches_;
+};
+
+}  // namespace pltrack

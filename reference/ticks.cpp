@@ -1,0 +1,241 @@
+// The time grid (spec §2) and what runs on it: geometry refresh with the
+// hibernation switch (§7) at every refit tick, periodic checks (§8) at every
+// check tick. Only here do existing objects change their geometry.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "reference/line_merge.hpp"
+#include "reference/runs.hpp"
+#include "reference/tracker_core.hpp"
+
+namespace pltrack {
+namespace {
+
+Micros floor_div(Micros a, Micros b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
+
+}  // namespace
+
+void TrackerCore::advance_to(Micros t) {
+  if (!anchored_) {
+    t0_ = floor_div(t, params_.refit_interval_us) * params_.refit_interval_us;
+    next_tick_ = t0_ + params_.refit_interval_us;  // the tick at t0 itself would see an empty tracker
+    anchored_ = true;
+  }
+  while (next_tick_ <= t) {
+    run_tick(next_tick_);
+    next_tick_ += params_.refit_interval_us;
+  }
+}
+
+void TrackerCore::finish() {
+  if (!anchored_ || !params_.flush_final_check) return;
+  Micros t = next_tick_;
+  while ((t - t0_) % params_.check_interval_us != 0) t += params_.refit_interval_us;
+  advance_to(t);
+}
+
+void TrackerCore::run_tick(Micros t) {
+  ++counts_.ticks;
+  ++epoch_;
+  if ((t - t0_) % params_.check_interval_us == 0) {
+    ++counts_.check_ticks;
+    check(t);
+  } else {
+    refresh(t);
+  }
+}
+
+void TrackerCore::refresh(Micros now) {
+  for (Line& l : lines_) {
+    if (l.dirty && l.events.size() >= 3) l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
+    l.dirty = false;
+  }
+  for (Cluster& c : clusters_) {
+    if (!c.alive || !c.dirty) continue;
+    c.fit = fit_line2(c.events.moments());
+    c.geom = make_cluster_geom(c.fit, params_);
+    c.dirty = false;
+  }
+  if (params_.hibernation) {
+    // density = recent events / length < threshold, written without a division.
+    const Micros recent_after = now - params_.hibernation_window_us;
+    for (Line& l : lines_) {
+      if (l.state == LineState::Initializing) continue;
+      const double recent = static_cast<double>(l.events.count_after(recent_after));
+      const bool sparse = recent < params_.hibernation_density * l.fit.length;
+      if (l.state == LineState::Active && sparse) {
+        l.state = LineState::Hibernated;
+        l.hibernation_start = now;
+      } else if (l.state == LineState::Hibernated && !sparse) {
+        l.state = LineState::Active;
+      }
+    }
+  }
+  for (Line& l : lines_) l.geom = make_line_geom(l.fit, l.state, l.events.origin(), params_);
+  compact_clusters();
+}
+
+void TrackerCore::compact_clusters() {
+  std::erase_if(clusters_, [](const Cluster& c) { return !c.alive; });
+}
+
+void TrackerCore::check(Micros now) {
+  check_clusters(now);
+  check_lines(now);
+  merge_lines(now);
+  assign_ids();
+  refresh(now);
+  emit_tracks(now);
+}
+
+void TrackerCore::check_clusters(Micros now) {
+  for (Cluster& c : clusters_) {
+    if (!c.alive) continue;
+    if (c.events.drop_before(now - params_.cluster_cleanup_age_us) > 0) c.dirty = true;
+    if (static_cast<int>(c.events.size()) < params_.cluster_min_events ||
+        now - c.events.newest_t() > params_.cluster_deletion_age_us) {
+      c.alive = false;
+    }
+  }
+  compact_clusters();
+}
+
+// Projects the line's events on its direction through m(now) and returns the
+// longest run (in bins); with keep_run, only the run's events stay.
+std::int64_t TrackerCore::connected_run(Line& l, Micros now, int max_empty, bool keep_run) {
+  const Point2 m = line_midpoint(l.geom, now);
+  projections_.clear();
+  for (const PointEvent& e : l.events) projections_.push_back(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y));
+  const BinRun run = longest_run(projections_, params_.bin_px, max_empty, bins_);
+  if (keep_run && run.bins() > 0) {
+    const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
+      const std::int64_t b = bin_of(projections_[i], params_.bin_px);
+      return b >= run.first && b <= run.last;
+    });
+    if (removed > 0) l.dirty = true;
+  }
+  return run.bins();
+}
+
+void TrackerCore::check_lines(Micros now) {
+  std::vector<bool> removed(lines_.size(), false);
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    Line& l = lines_[i];
+    bool remove = l.fit.degenerate;  // degenerate lines go first, nothing else is asked of them
+    if (remove) {
+      removed[i] = true;
+      continue;
+    }
+    if (l.state != LineState::Hibernated) {
+      if (l.events.drop_before(now - params_.line_cleanup_age_us) > 0) l.dirty = true;
+    }
+    bool became_active = false;
+    if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
+      const std::int64_t bins = connected_run(l, now, params_.init_max_empty_bins, false);
+      if (static_cast<double>(bins) * params_.bin_px >= params_.init_min_length_px) {
+        connected_run(l, now, params_.init_max_empty_bins, true);
+        l.state = LineState::Active;
+        became_active = true;
+      } else {
+        remove = true;
+      }
+    }
+    if (!remove && l.state == LineState::Active && !became_active) {
+      connected_run(l, now, trim_max_empty_, true);
+      remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
+    }
+    if (!remove && l.state == LineState::Hibernated) {
+      remove = now - l.hibernation_start > params_.max_hibernation_us;
+    }
+    if (!remove) {
+      const Point2 m = line_midpoint(l.geom, now);
+      remove = !(m.x >= 0 && m.y >= 0 && m.x < sensor_.width && m.y < sensor_.height);
+    }
+    removed[i] = remove;
+  }
+  remove_lines(removed);
+}
+
+void TrackerCore::merge_lines(Micros now) {
+  // Geometry is frozen for the whole step: shapes are computed once. Because
+  // a survivor keeps A's shape and a pair's test reads only shapes, a pair
+  // that did not merge never merges later in the step, so one ordered pass
+  // over the pairs equals "apply the first merging pair, search again from
+  // the start".
+  std::vector<LineShape> shapes;
+  shapes.reserve(lines_.size());
+  for (const Line& l : lines_) shapes.push_back(line_shape(l, now));
+  std::vector<bool> gone(lines_.size(), false);
+  bool any = false;
+  for (std::size_t a = 0; a < lines_.size(); ++a) {
+    if (gone[a]) continue;
+    for (std::size_t b = a + 1; b < lines_.size(); ++b) {
+      if (gone[b] || !lines_should_merge(shapes[a], shapes[b], cos_line_merge_, params_.line_merge_distance_px)) continue;
+      Line& A = lines_[a];
+      Line& B = lines_[b];
+      A.events.merge_from(B.events);
+      A.dirty = true;
+      if (B.id >= 0 && (A.id < 0 || B.id < A.id)) A.id = B.id;  // no ID counts as higher than any ID
+      const LineState merged = std::max(A.state, B.state);
+      if (merged == LineState::Initializing) A.promotion_t = std::min(A.promotion_t, B.promotion_t);
+      if (merged == LineState::Hibernated) {
+        if (A.state == LineState::Hibernated && B.state == LineState::Hibernated) {
+          A.hibernation_start = std::min(A.hibernation_start, B.hibernation_start);
+        } else if (B.state == LineState::Hibernated) {
+          A.hibernation_start = B.hibernation_start;
+        }
+      }
+      A.state = merged;
+      A.last_event_t = std::max(A.last_event_t, B.last_event_t);
+      gone[b] = true;
+      any = true;
+    }
+  }
+  if (any) remove_lines(gone);
+}
+
+void TrackerCore::remove_lines(const std::vector<bool>& remove) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (remove[i]) continue;
+    if (w != i) lines_[w] = std::move(lines_[i]);
+    ++w;
+  }
+  lines_.resize(w);
+}
+
+void TrackerCore::assign_ids() {
+  for (Line& l : lines_) {
+    if (l.state == LineState::Active && l.id < 0) {
+      l.id = next_id_++;
+      ++counts_.ids_given;
+    }
+  }
+}
+
+void TrackerCore::emit_tracks(Micros now) {
+  if (!observer_) return;
+  for (const Line& l : lines_) {
+    if (l.id < 0 && !(params_.output_initializing && l.state == LineState::Initializing)) continue;
+    TrackRow r;
+    r.t = now;
+    r.id = l.id;
+    r.state = l.state;
+    const Point2 m = line_midpoint(l.geom, now);
+    r.x = m.x;
+    r.y = m.y;
+    double theta = std::atan2(l.fit.dy, l.fit.dx);
+    if (theta <= -std::numbers::pi / 2) theta += std::numbers::pi;
+    if (theta > std::numbers::pi / 2) theta -= std::numbers::pi;
+    r.theta = theta;
+    r.length = l.fit.length;
+    r.vx = l.geom.mvx * 1000.0;
+    r.vy = l.geom.mvy * 1000.0;
+    r.events = l.events.size();
+    r.key = l.key;
+    observer_->on_track(r);
+  }
+}
+
+}  // namespace pltrack

@@ -1,0 +1,33 @@
+// The tracker as a user sees it: push events in any batch size, get labels
+// and track rows through an observer. It cuts the input into microbatches
+// that never cross a refit tick and hands them to the backend.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+
+#include "reference/backend.hpp"
+#include "reference/tracker_core.hpp"
+
+namespace pltrack {
+
+class Tracker {
+ public:
+  // max_batch: the most events in one microbatch (>= 1).
+  Tracker(SensorSize sensor, const Params& params, std::unique_ptr<Backend> backend, TrackerObserver* observer,
+          std::size_t max_batch = 1 << 16);
+
+  // Events must be in time order, also across calls, and inside the sensor.
+  void push(const EventBatch& events);
+  void finish();
+
+  const TrackerCore& core() const { return core_; }
+  const Backend& backend() const { return *backend_; }
+
+ private:
+  TrackerCore core_;
+  std::unique_ptr<Backend> backend_;
+  std::size_t max_batch_;
+};
+
+}  // namespace pltrack

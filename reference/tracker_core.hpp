@@ -1,0 +1,134 @@
+// The tracker's state and everything that changes it, in one place: the
+// sequential commit of each event's verdicts (spec §4-§6, §9) and the ticks
+// of the time grid (spec §2, §7, §8). Both backends drive this same object;
+// they differ only in how they compute the verdicts (filter pass, matching
+// lines and clusters), so identical verdicts give identical output.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reference/chain.hpp"
+#include "reference/events.hpp"
+#include "reference/objects.hpp"
+#include "reference/params.hpp"
+#include "reference/surface.hpp"
+
+namespace pltrack {
+
+// What happened to an input event (spec §10).
+enum class Label : std::uint8_t { Filtered = 0, Dropped = 1, Line = 2, Cluster = 3, Unassigned = 4 };
+const char* label_name(Label l);
+
+struct TrackRow {
+  Micros t = 0;
+  std::int64_t id = -1;
+  LineState state = LineState::Active;
+  double x = 0, y = 0;     // m(t)
+  double theta = 0;        // angle of the direction, (-pi/2, pi/2]
+  double length = 0;       // px
+  double vx = 0, vy = 0;   // px/s (0 while HIBERNATED: the line stands still)
+  std::uint64_t events = 0;
+  std::int64_t key = 0;    // internal line key
+};
+
+class TrackerObserver {
+ public:
+  virtual ~TrackerObserver() = default;
+  virtual void on_label(std::uint64_t /*index*/, Label /*label*/, std::int64_t /*object*/) {}
+  virtual void on_track(const TrackRow& /*row*/) {}
+};
+
+// The verdicts of the match step for one filtered event.
+struct MatchVerdict {
+  int line_matches = 0;            // number of matching lines, saturated at 2
+  int line = -1;                   // index into lines() when line_matches == 1
+  const int* clusters = nullptr;   // indices into clusters() of the live matching clusters, ascending
+  int n_clusters = 0;
+};
+
+struct CoreCounts {
+  std::uint64_t events = 0;
+  std::uint64_t by_label[5] = {};
+  std::uint64_t clusters_created = 0;
+  std::uint64_t lines_created = 0;  // promotions that made a new line
+  std::uint64_t promotions_merged = 0;  // promotions absorbed by an existing line
+  std::uint64_t promotions_failed = 0;
+  std::uint64_t ids_given = 0;
+  std::uint64_t ticks = 0;
+  std::uint64_t check_ticks = 0;
+};
+
+class TrackerCore {
+ public:
+  TrackerCore(SensorSize sensor, const Params& params, TrackerObserver* observer);
+
+  // Time grid. Runs every tick T <= t that has not run yet; the first call
+  // anchors the grid at floor(t / refit_interval) * refit_interval.
+  void advance_to(Micros t);
+  bool anchored() const { return anchored_; }
+  Micros next_tick() const { return next_tick_; }
+  // End of stream: runs one more check tick if flush_final_check is set.
+  void finish();
+
+  // The sequential commit, one event at a time, in stream order.
+  void commit_rejected(const Event& e);
+  void commit_filtered(const Event& e, const MatchVerdict& v);
+
+  // Read access for the match step.
+  const std::vector<Line>& lines() const { return lines_; }
+  const std::vector<Cluster>& clusters() const { return clusters_; }
+  const Params& params() const { return params_; }
+  const SensorSize& sensor() const { return sensor_; }
+  const CoreCounts& counts() const { return counts_; }
+  // Incremented whenever lines or clusters change geometry or membership of
+  // the matchable set outside the per-event commit (i.e. at every tick).
+  std::uint64_t snapshot_epoch() const { return epoch_; }
+
+ private:
+  void label(Label l, std::int64_t object);
+  void join_line(int index, const Event& e);
+  void join_clusters(const Event& e, const MatchVerdict& v);
+  void try_promotion(int cluster_index, Micros t);
+  void grow_cluster(const Event& e);
+
+  void run_tick(Micros t);
+  void refresh(Micros now);
+  void check(Micros now);
+  void check_clusters(Micros now);
+  void check_lines(Micros now);
+  void merge_lines(Micros now);
+  void assign_ids();
+  void emit_tracks(Micros now);
+  void compact_clusters();
+  void remove_lines(const std::vector<bool>& remove);
+  std::int64_t connected_run(Line& line, Micros now, int max_empty, bool keep_run);
+
+  SensorSize sensor_;
+  Params params_;
+  TrackerObserver* observer_;
+  ChainParams chain_params_;
+  double cos_cluster_merge_;
+  double cos_line_merge_;
+  int trim_max_empty_;
+
+  std::vector<Line> lines_;
+  std::vector<Cluster> clusters_;
+  Surface unassigned_;
+  std::int64_t next_line_key_ = 0;
+  std::int64_t next_cluster_key_ = 0;
+  std::int64_t next_id_ = 0;
+
+  bool anchored_ = false;
+  Micros t0_ = 0;
+  Micros next_tick_ = 0;
+  std::uint64_t epoch_ = 0;
+  CoreCounts counts_;
+
+  // Scratch, reused so that the per-event and per-tick paths do not allocate.
+  std::vector<ChainCell> chain_;
+  std::vector<double> projections_;
+  std::vector<std::int64_t> bins_;
+};
+
+}  // namespace pltrack

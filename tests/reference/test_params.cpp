@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include "reference/params.hpp"
+
+namespace pltrack {
+namespace {
+
+TEST(Params, DefaultsAreTheSpecs) {
+  const Params p;
+  EXPECT_EQ(p.refractory_same_us, 8000);
+  EXPECT_EQ(p.refractory_opposite_us, 1000);
+  EXPECT_EQ(p.refit_interval_us, 5000);
+  EXPECT_EQ(p.check_interval_us, 20000);
+  EXPECT_DOUBLE_EQ(p.line_add_distance_px, 1.8);
+  EXPECT_TRUE(p.hibernation);
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(Params, SetByNameParsesEveryType) {
+  Params p;
+  set_param(p, "refractory_same_us", "9000");
+  set_param(p, "line_add_distance_px", "2.5");
+  set_param(p, "hibernation", "false");
+  set_param(p, "chain_min_events", "8");
+  EXPECT_EQ(p.refractory_same_us, 9000);
+  EXPECT_DOUBLE_EQ(p.line_add_distance_px, 2.5);
+  EXPECT_FALSE(p.hibernation);
+  EXPECT_EQ(p.chain_min_events, 8);
+}
+
+TEST(Params, UnknownNameAndBadValueAreErrors) {
+  Params p;
+  EXPECT_THROW(set_param(p, "no_such_param", "1"), std::invalid_argument);
+  EXPECT_THROW(set_param(p, "refractory_same_us", "8.5"), std::invalid_argument);
+  EXPECT_THROW(set_param(p, "hibernation", "maybe"), std::invalid_argument);
+  EXPECT_THROW(set_param(p, "line_add_distance_px", "nan"), std::invalid_argument);
+}
+
+TEST(Params, JsonFileAppliesAndRejectsUnknownNames) {
+  Params p;
+  apply_params_json(p, R"({"line_reach_px": 12, "hibernation": false})", "test.json");
+  EXPECT_DOUBLE_EQ(p.line_reach_px, 12);
+  EXPECT_FALSE(p.hibernation);
+  EXPECT_THROW(apply_params_json(p, R"({"line_reach": 12})", "test.json"), std::invalid_argument);
+  EXPECT_THROW(apply_params_json(p, R"({"line_reach_px": 12)", "test.json"), std::invalid_argument);
+  EXPECT_THROW(apply_params_json(p, R"([1])", "test.json"), std::invalid_argument);
+}
+
+TEST(Params, JsonRoundTripsThroughItsOwnOutput) {
+  Params p;
+  p.line_merge_angle_deg = 7.25;
+  p.hibernation = false;
+  Params q;
+  apply_params_json(q, params_to_json(p), "roundtrip");
+  EXPECT_EQ(params_to_json(p), params_to_json(q));
+}
+
+TEST(Params, ValidateRejectsCheckNotMultipleOfRefit) {
+  Params p;
+  p.check_interval_us = 12000;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pltrack
