@@ -3,6 +3,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
+#include "io/json_writer.hpp"
 
 namespace pltrack::cli {
 
@@ -26,13 +27,14 @@ int cmd_info(Args& args) {
   const SensorSize s = reader->sensor();
   const io::ReadCounts& c = reader->counts();
   std::printf(
-      "{\"file\": \"%s\", \"format\": \"%s\", \"width\": %d, \"height\": %d, \"events\": %llu, \"on\": %llu, "
+      "{\"file\": %s, \"format\": \"%s\", \"width\": %d, \"height\": %d, \"events\": %llu, \"on\": %llu, "
       "\"sum_x\": %llu, \"sum_y\": %llu, \"t_first_us\": %lld, \"t_last_us\": %lld, \"dropped_outside\": %llu, "
-      "\"dropped_backwards\": %llu}\n",
-      path.c_str(), std::string(io::format_name(reader->format())).c_str(), s.width, s.height,
+      "\"dropped_backwards\": %llu, \"dropped_incomplete\": %llu}\n",
+      io::json_quote(path).c_str(), std::string(io::format_name(reader->format())).c_str(), s.width, s.height,
       static_cast<unsigned long long>(n), static_cast<unsigned long long>(on), static_cast<unsigned long long>(sum_x),
       static_cast<unsigned long long>(sum_y), static_cast<long long>(t_first), static_cast<long long>(t_last),
-      static_cast<unsigned long long>(c.dropped_outside), static_cast<unsigned long long>(c.dropped_backwards));
+      static_cast<unsigned long long>(c.dropped_outside), static_cast<unsigned long long>(c.dropped_backwards),
+      static_cast<unsigned long long>(c.dropped_incomplete));
   return 0;
 }
 

@@ -1,8 +1,18 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
 add_library(pltrack_io
   file.cpp
   sensor.cpp
   text_format.cpp
   binary_format.cpp
+  prophesee_header.cpp
+  evt2_format.cpp
+  evt3_format.cpp
+  decompress.cpp
+  aedat4_format.cpp
   open.cpp
 )
 target_include_directories(pltrack_io PUBLIC ${PLTRACK_ROOT})
+target_link_libraries(pltrack_io PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD)

@@ -1,9 +1,14 @@
 // Format detection by content (never by extension) and the reader/writer factories.
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
+#include "io/aedat4_format.hpp"
 #include "io/binary_format.hpp"
+#include "io/evt2_format.hpp"
+#include "io/evt3_format.hpp"
 #include "io/file.hpp"
+#include "io/prophesee_header.hpp"
 #include "io/reader.hpp"
 #include "io/text_format.hpp"
 #include "io/writer.hpp"
@@ -27,21 +32,6 @@ bool starts_with(const char* data, std::size_t n, std::string_view prefix) {
   return n >= prefix.size() && std::memcmp(data, prefix.data(), prefix.size()) == 0;
 }
 
-// Prophesee RAW: header lines "% key value"; "% evt 2.0" / "% evt 3.0", or
-// "% format EVT3;..." in newer files.
-std::optional<Format> prophesee_version(std::string_view head) {
-  std::size_t pos = 0;
-  while (pos < head.size() && head[pos] == '%') {
-    const std::size_t eol = head.find('\n', pos);
-    const std::string_view line = head.substr(pos, eol == std::string_view::npos ? head.size() - pos : eol - pos);
-    if (line.find("evt 3.0") != std::string_view::npos || line.find("EVT3") != std::string_view::npos) return Format::Evt3;
-    if (line.find("evt 2.0") != std::string_view::npos || line.find("EVT2") != std::string_view::npos) return Format::Evt2;
-    if (eol == std::string_view::npos) break;
-    pos = eol + 1;
-  }
-  return std::nullopt;
-}
-
 bool looks_like_text(const char* data, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     const unsigned char c = static_cast<unsigned char>(data[i]);
@@ -57,17 +47,18 @@ bool looks_like_text(const char* data, std::size_t n) {
 
 Format detect_format(const std::string& path) {
   InputFile f(path);
-  std::string head(4096, '\0');
+  std::string head(kPropheseeMaxHeaderBytes, '\0');
   const std::size_t n = f.read(head.data(), head.size());
   head.resize(n);
   if (n == 0) throw InputError(path + ": empty file (no events)");
   if (starts_with(head.data(), n, std::string_view(kBinaryMagic, 8))) return Format::Binary;
   if (starts_with(head.data(), n, "#!AER-DAT4.0")) return Format::Aedat4;
   if (head[0] == '%') {
-    if (auto v = prophesee_version(head)) return *v;
+    const PropheseeHeader h = parse_prophesee_header(head, n < head.size(), path);
+    if (h.format) return *h.format;
     throw InputError(path + ": byte 0: Prophesee RAW header without an EVT 2.0 / 3.0 version line");
   }
-  if (looks_like_text(head.data(), n)) return Format::Text;
+  if (looks_like_text(head.data(), std::min<std::size_t>(n, 4096))) return Format::Text;
   throw InputError(path + ": byte 0: unknown event file format (expected text, pltrack binary, EVT 2.0/3.0 or AEDAT 4.0)");
 }
 
@@ -76,12 +67,11 @@ std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOp
   switch (f) {
     case Format::Text: return open_text_reader(path, options);
     case Format::Binary: return open_binary_reader(path, options);
-    case Format::Evt2:
-    case Format::Evt3:
-    case Format::Aedat4:
-      break;
+    case Format::Evt2: return open_evt2_reader(path, options);
+    case Format::Evt3: return open_evt3_reader(path, options);
+    case Format::Aedat4: return open_aedat4_reader(path, options);
   }
-  throw InputError(path + ": the " + std::string(format_name(f)) + " format is recognised but not readable yet");
+  throw InputError(path + ": unknown format");
 }
 
 std::unique_ptr<EventWriter> open_writer(const std::string& path, SensorSize sensor) {

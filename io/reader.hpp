@@ -21,14 +21,19 @@ std::string_view format_name(Format f);
 struct ReaderOptions {
   // An explicit sensor size (command line) overrides the file's header.
   std::optional<SensorSize> sensor;
-  // Drop events outside the sensor or going backwards in time (counted)
-  // instead of stopping with an error.
+  // Drop events outside the sensor, going backwards in time, or that the
+  // decoder cannot complete (counted in ReadCounts) instead of stopping
+  // with an error.
   bool drop_invalid = false;
 };
 
 struct ReadCounts {
   std::uint64_t dropped_outside = 0;
   std::uint64_t dropped_backwards = 0;
+  // EVT 2.0 / 3.0 events the decoder cannot complete: before the stream's
+  // first time-high word, before the first row (EVT_ADDR_Y), or a vector
+  // without its VECT_BASE_X (a recording cut mid-stream, or garbage).
+  std::uint64_t dropped_incomplete = 0;
 };
 
 class EventReader {

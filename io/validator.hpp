@@ -47,6 +47,17 @@ class EventValidator {
     return true;
   }
 
+  // An event the decoder cannot complete (no time base, no row, no vector
+  // base): an error, or dropped and counted with drop_invalid.
+  template <class Position>
+  void incomplete(std::uint64_t n, Position&& position, const char* what) {
+    if (drop_) {
+      counts_.dropped_incomplete += n;
+      return;
+    }
+    fail(position(), what);
+  }
+
   [[noreturn]] void fail(const std::string& position, const std::string& what) const {
     throw InputError(file_ + ": " + position + ": " + what);
   }
