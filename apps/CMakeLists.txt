@@ -2,6 +2,7 @@ add_executable(pltrack
   main.cpp
   cmd_info.cpp
   cmd_track.cpp
+  cmd_convert.cpp
 )
 target_link_libraries(pltrack PRIVATE pltrack_pipeline)
 # The CLI lands at build/pltrack.

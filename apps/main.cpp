@@ -18,6 +18,8 @@ const Command kCommands[] = {
      "run the line tracker over an event file", cmd_track},
     {"params", "pltrack params [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
+    {"convert", "pltrack convert IN OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--quiet]",
+     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
 };
 
 void print_help() {
@@ -26,8 +28,8 @@ void print_help() {
       "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details)\n\ncommands:\n");
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
-      "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin); the format is\n"
-      "detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
+      "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
+      "EVT 3.0, AEDAT 4.0; the format is detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
 }
 
 }  // namespace
