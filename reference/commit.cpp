@@ -102,7 +102,8 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
     const LineShape b = line_shape(fresh, t);
     for (Line& a : lines_) {
       if (a.fit.degenerate) continue;
-      if (lines_should_merge(line_shape(a, t), b, cos_line_merge_, params_.line_merge_distance_px)) {
+      if (lines_should_merge(line_shape(a, t), b, cos_line_merge_, params_.line_merge_distance_px,
+                             params_.line_merge_gap_px)) {
         a.events.merge_from(c.events);
         a.last_event_t = t;
         a.dirty = true;

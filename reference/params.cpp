@@ -44,6 +44,7 @@ const std::vector<Entry>& entries() {
       {"init_max_empty_bins", &Params::init_max_empty_bins, "empty bins a connected run may bridge during initialization"},
       {"line_merge_angle_deg", &Params::line_merge_angle_deg, "lines merge below this angle ..."},
       {"line_merge_distance_px", &Params::line_merge_distance_px, "... and this distance of B's midpoint to A's line"},
+      {"line_merge_gap_px", &Params::line_merge_gap_px, "... and a gap between the two lines' ends below this (spec: 0)"},
       {"hibernation", &Params::hibernation, "enable hibernation (false: the Everding-style baseline)"},
       {"hibernation_density", &Params::hibernation_density, "events per px within the window below which a line hibernates"},
       {"hibernation_window_us", &Params::hibernation_window_us, "age window of the hibernation density"},
@@ -211,6 +212,7 @@ void Params::validate() const {
   require(bin_px > 0, "bin_px must be > 0");
   require(init_max_empty_bins >= 0, "init_max_empty_bins must be >= 0");
   require(trim_gap_px >= 0, "trim_gap_px must be >= 0");
+  require(line_merge_gap_px >= 0, "line_merge_gap_px must be >= 0");
   require(line_merge_angle_deg >= 0 && line_merge_angle_deg <= 90, "line_merge_angle_deg must be 0..90");
   require(cluster_merge_angle_deg >= 0 && cluster_merge_angle_deg <= 90, "cluster_merge_angle_deg must be 0..90");
   require(refit_interval_us > 0, "refit_interval_us must be > 0");

@@ -171,7 +171,8 @@ void TrackerCore::merge_lines(Micros now) {
   for (std::size_t a = 0; a < lines_.size(); ++a) {
     if (gone[a]) continue;
     for (std::size_t b = a + 1; b < lines_.size(); ++b) {
-      if (gone[b] || !lines_should_merge(shapes[a], shapes[b], cos_line_merge_, params_.line_merge_distance_px)) continue;
+      if (gone[b] || !lines_should_merge(shapes[a], shapes[b], cos_line_merge_, params_.line_merge_distance_px,
+                             params_.line_merge_gap_px)) continue;
       Line& A = lines_[a];
       Line& B = lines_[b];
       A.events.merge_from(B.events);

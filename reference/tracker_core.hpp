@@ -60,6 +60,8 @@ struct CoreCounts {
 };
 
 class TrackerCore {
+  friend struct TrackerCoreTestAccess;  // tests build hand-made states through it
+
  public:
   TrackerCore(SensorSize sensor, const Params& params, TrackerObserver* observer);
 

@@ -1,4 +1,8 @@
 pltrack_add_test(test_reference
   SOURCES
     test_params.cpp
+    test_end_to_end.cpp
+    test_filter.cpp
+    test_addition.cpp
+    test_chain.cpp
   LIBS pltrack_pipeline)

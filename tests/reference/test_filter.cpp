@@ -1,0 +1,99 @@
+// Spec §3: refractory and neighbourhood filter.
+#include <gtest/gtest.h>
+
+#include "reference/sae_filter.hpp"
+
+namespace pltrack {
+namespace {
+
+constexpr SensorSize kSensor{346, 260};
+
+class FilterTest : public ::testing::Test {
+ protected:
+  Surface sae{kSensor};
+  FilterParams fp = FilterParams::from(Params{});
+
+  // Three fresh same-polarity neighbours of (x, y), so that only the rule under test decides.
+  void three_neighbours(int p, int x, int y, Micros t) {
+    sae.set(p, x + 1, y, t);
+    sae.set(p, x, y + 1, t);
+    sae.set(p, x - 1, y - 1, t);
+  }
+};
+
+TEST_F(FilterTest, RefractorySamePolarityRejectsBelowEightMilliseconds) {
+  three_neighbours(1, 50, 50, 5000);
+  sae.set(1, 50, 50, 0);
+  EXPECT_FALSE(filter_verdict(sae, {7999, 50, 50, 1}, fp));
+  EXPECT_TRUE(filter_verdict(sae, {8000, 50, 50, 1}, fp));
+}
+
+TEST_F(FilterTest, RefractoryOppositePolarityRejectsBelowOneMillisecond) {
+  three_neighbours(1, 50, 50, 9000);
+  sae.set(0, 50, 50, 9000);
+  EXPECT_FALSE(filter_verdict(sae, {9999, 50, 50, 1}, fp));
+  EXPECT_TRUE(filter_verdict(sae, {10000, 50, 50, 1}, fp));
+}
+
+TEST_F(FilterTest, NeighbourhoodNeedsThreeSamePolarityCells) {
+  sae.set(1, 51, 50, 1000);
+  sae.set(1, 48, 52, 1000);  // corner of the 5 x 5 window
+  EXPECT_FALSE(filter_verdict(sae, {2000, 50, 50, 1}, fp)) << "two neighbours are not enough";
+  sae.set(0, 49, 49, 1000);
+  EXPECT_FALSE(filter_verdict(sae, {2000, 50, 50, 1}, fp)) << "opposite polarity does not count";
+  sae.set(1, 53, 50, 1000);
+  EXPECT_FALSE(filter_verdict(sae, {2000, 50, 50, 1}, fp)) << "outside the 5 x 5 window";
+  sae.set(1, 50, 48, 1000);
+  EXPECT_TRUE(filter_verdict(sae, {2000, 50, 50, 1}, fp));
+}
+
+TEST_F(FilterTest, NeighbourAgeLimitIsInclusive) {
+  sae.set(1, 51, 50, 0);
+  sae.set(1, 49, 50, 0);
+  sae.set(1, 50, 51, 0);
+  EXPECT_TRUE(filter_verdict(sae, {70000, 50, 50, 1}, fp)) << "exactly 70 ms old counts";
+  EXPECT_FALSE(filter_verdict(sae, {70001, 50, 50, 1}, fp));
+}
+
+TEST_F(FilterTest, OwnCellIsNotANeighbour) {
+  sae.set(1, 51, 50, 1000);
+  sae.set(1, 49, 50, 1000);
+  sae.set(1, 50, 50, -10000);  // an old event at the centre: refractory passes, and it must not count
+  EXPECT_FALSE(filter_verdict(sae, {2000, 50, 50, 1}, fp));
+}
+
+TEST_F(FilterTest, WindowIsClippedAtTheBorderWithoutWrapping) {
+  // Cells that a wrapped index would read: the end of the previous row and the last row.
+  sae.set(1, kSensor.width - 1, 0, 1000);
+  sae.set(1, kSensor.width - 2, 1, 1000);
+  sae.set(1, kSensor.width - 1, kSensor.height - 1, 1000);
+  sae.set(1, 1, 0, 1000);
+  sae.set(1, 0, 2, 1000);
+  EXPECT_FALSE(filter_verdict(sae, {2000, 0, 0, 1}, fp));
+  sae.set(1, 2, 2, 1000);
+  EXPECT_TRUE(filter_verdict(sae, {2000, 0, 0, 1}, fp));
+  // And at the opposite corner.
+  Surface s2{kSensor};
+  s2.set(0, kSensor.width - 2, kSensor.height - 1, 1000);
+  s2.set(0, kSensor.width - 1, kSensor.height - 3, 1000);
+  s2.set(0, kSensor.width - 3, kSensor.height - 2, 1000);
+  EXPECT_TRUE(filter_verdict(s2, {2000, static_cast<std::uint16_t>(kSensor.width - 1),
+                                  static_cast<std::uint16_t>(kSensor.height - 1), 0},
+                             fp));
+}
+
+TEST(SaeFilter, EveryEventWritesItsCellEvenWhenRejected) {
+  SaeFilter f(kSensor, Params{});
+  // Neighbours so that only refractory decides.
+  for (int dx = 1; dx <= 2; ++dx) f.process({0, static_cast<std::uint16_t>(50 + dx), 50, 1});
+  f.process({0, 50, 52, 1});
+  EXPECT_TRUE(f.process({1000, 50, 50, 1})) << "three fresh neighbours";
+  EXPECT_FALSE(f.process({6000, 50, 50, 1})) << "5 ms after the previous one: refractory";
+  // 11 ms after the first event, but 6 ms after the rejected one, which wrote its cell.
+  EXPECT_FALSE(f.process({12000, 50, 50, 1}));
+  EXPECT_TRUE(f.process({20000, 50, 50, 1}));
+  EXPECT_EQ(f.surface().at(1, 50, 50), 20000);
+}
+
+}  // namespace
+}  // namespace pltrack
