@@ -5,4 +5,6 @@ pltrack_add_test(test_reference
     test_filter.cpp
     test_addition.cpp
     test_chain.cpp
+    test_checks.cpp
+    test_cli.cpp
   LIBS pltrack_pipeline)
