@@ -1,1 +1,12 @@
 find_package(benchmark REQUIRED)
+
+# pltrack_add_bench(NAME SOURCES... LIBS ...)
+function(pltrack_add_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_include_directories(${name} PRIVATE ${PLTRACK_ROOT})
+  target_compile_definitions(${name} PRIVATE PLTRACK_SOURCE_DIR="${PLTRACK_ROOT}")
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+endfunction()
+
+pltrack_add_bench(bench_reference SOURCES bench_reference.cpp LIBS pltrack_reference pltrack_io)
