@@ -36,6 +36,7 @@ set(PLTRACK_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(io)
 add_subdirectory(reference)
 add_subdirectory(pipeline)
+add_subdirectory(sim)
 add_subdirectory(apps)
 
 if(PLTRACK_BUILD_TESTS)

@@ -3,7 +3,9 @@ add_executable(pltrack
   cmd_info.cpp
   cmd_track.cpp
   cmd_convert.cpp
+  cmd_simulate.cpp
+  cmd_evaluate.cpp
 )
-target_link_libraries(pltrack PRIVATE pltrack_pipeline)
+target_link_libraries(pltrack PRIVATE pltrack_pipeline pltrack_sim)
 # The CLI lands at build/pltrack.
 set_target_properties(pltrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

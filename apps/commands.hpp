@@ -9,6 +9,8 @@ namespace pltrack::cli {
 int cmd_info(Args& args);
 int cmd_track(Args& args);
 int cmd_params(Args& args);
+int cmd_simulate(Args& args);
+int cmd_evaluate(Args& args);
 int cmd_convert(Args& args);
 
 struct Command {

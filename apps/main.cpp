@@ -18,6 +18,12 @@ const Command kCommands[] = {
      "run the line tracker over an event file", cmd_track},
     {"params", "pltrack params [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
+    {"simulate", "pltrack simulate SCENARIO [--seed N] [--duration S] [--sensor WxH] [--set name=value]... "
+                 "--out EVENTS.bin [--truth TRUTH.csv] [--summary OUT.json] | pltrack simulate --list",
+     "simulate an event camera over a scenario, with ground truth (--list: scenarios and parameters)", cmd_simulate},
+    {"evaluate", "pltrack evaluate --tracks T.csv --truth G.csv [--summary OUT.json] [--max-angle-deg 3] "
+                 "[--max-distance-px 3] [--along-margin-px 10] [--interval-us 20000] [--still-speed 5]",
+     "tracking quality of tracks against ground truth, as one JSON object", cmd_evaluate},
     {"convert", "pltrack convert IN OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--quiet]",
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
 };

@@ -1,0 +1,20 @@
+# pltrack_sim: event-camera simulator with ground truth, and the tracking
+# quality evaluation against that ground truth.
+add_library(pltrack_sim
+  motion.cpp
+  scene.cpp
+  texture.cpp
+  renderer.cpp
+  pixel_array.cpp
+  noise.cpp
+  simulator.cpp
+  flight_plan.cpp
+  sim_params.cpp
+  scenarios.cpp
+  truth.cpp
+  sim_run.cpp
+  csv_table.cpp
+  evaluate.cpp
+)
+target_include_directories(pltrack_sim PUBLIC ${PLTRACK_ROOT})
+target_link_libraries(pltrack_sim PUBLIC pltrack_io)

@@ -1,0 +1,374 @@
+#include "sim/scenarios.hpp"
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include "sim/flight_plan.hpp"
+#include "sim/random.hpp"
+
+namespace pltrack::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+void declare_common(SimParams& p, double duration_s) {
+  p.declare("duration_s", duration_s, "simulated time, s (--duration sets it too)");
+  p.declare("threshold", 0.25, "mean contrast threshold (ON and OFF), log-intensity units");
+  p.declare("threshold_sigma", 0.03, "per-pixel threshold mismatch (standard deviation)");
+  p.declare("refractory_us", 100, "refractory period of a pixel after an event, us");
+  p.declare("noise_rate", 0.1, "background activity, events per pixel per second");
+  p.declare("hot_pixels", 4, "number of hot pixels");
+  p.declare("hot_rate", 50, "event rate of each hot pixel, events/s");
+  p.declare("psf_px", 1.0, "width of a pixel's footprint (box), px: 1 = sharp optics, more = blur");
+  p.declare("sky_gradient", 0.3, "sky brightness gradient top to bottom, log units");
+  p.declare("sky_clouds", 0.03, "contrast of the static clouds, log units");
+  p.declare("max_step_px", 0.2, "largest image motion per simulation step, px");
+  p.declare("max_step_us", 5000, "longest simulation step, us");
+  p.declare("truth_interval_us", 1000, "ground-truth sampling interval, us");
+  p.declare("visible_min_px", 20, "a true line counts as visible when at least this long in the image, px");
+}
+
+void declare_lines(SimParams& p, int lines, double spacing, double angle, double spread, double width,
+                   double contrast) {
+  p.declare("lines", lines, "number of lines");
+  p.declare("spacing_px", spacing, "distance between neighbouring lines at the rest pose, px");
+  p.declare("angle_deg", angle, "image angle of the lines at the rest pose, deg (x right, y down)");
+  p.declare("angle_spread_deg", spread, "angle difference between neighbouring lines (near-parallel), deg");
+  p.declare("width_px", width, "line width, px (each line varies by up to +-15%)");
+  p.declare("contrast", contrast, "fraction of the sky's light a line blocks (0..1): dark lines");
+  p.declare("parallax_spread", 0.08, "parallax difference between neighbouring lines (different depths)");
+}
+
+void declare_moves(SimParams& p, double speed, double range, double pause_prob, double roll_deg) {
+  p.declare("speed_px_s", speed, "peak image speed of a camera move across the lines, px/s");
+  p.declare("range_px", range, "largest camera excursion across the lines from the centre, px");
+  p.declare("move_min_px", 40, "shortest move, px");
+  p.declare("pause_prob", pause_prob, "probability that a move ends in a pause (else the camera turns at once)");
+  p.declare("pause_min_s", 0.3, "shortest pause, s");
+  p.declare("pause_max_s", 0.8, "longest pause, s (the tracker keeps hibernated lines for 1 s)");
+  p.declare("roll_deg", roll_deg, "largest camera roll, deg (changes during moves only)");
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("simulation parameter out of range: " + what);
+}
+
+// The sensor settings and the common parts of every scenario.
+Scenario common(const SimParams& p, SensorSize sensor) {
+  Scenario s;
+  s.scene.sensor = sensor;
+  const double th = p.get("threshold");
+  require(th > 0, "threshold > 0");
+  require(p.get("threshold_sigma") >= 0, "threshold_sigma >= 0");
+  require(p.get("refractory_us") >= 0, "refractory_us >= 0");
+  require(p.get("noise_rate") >= 0, "noise_rate >= 0");
+  require(p.get_int("hot_pixels") >= 0, "hot_pixels >= 0");
+  require(p.get("hot_rate") >= 0, "hot_rate >= 0");
+  require(p.get("psf_px") >= 0.1, "psf_px >= 0.1");
+  require(p.get("max_step_px") > 0, "max_step_px > 0");
+  require(p.get("max_step_us") >= 1, "max_step_us >= 1");
+  require(p.get("truth_interval_us") >= 1, "truth_interval_us >= 1");
+  require(p.get("duration_s") > 0 && p.get("duration_s") <= 1e6, "0 < duration_s <= 1e6");
+  s.sensor.pixel.threshold_on = th;
+  s.sensor.pixel.threshold_off = th;
+  s.sensor.pixel.threshold_sigma = p.get("threshold_sigma");
+  s.sensor.pixel.threshold_min = std::min(0.05, th);
+  s.sensor.pixel.refractory_us = static_cast<Micros>(std::llround(p.get("refractory_us")));
+  s.sensor.noise.rate_hz = p.get("noise_rate");
+  s.sensor.noise.hot_pixels = p.get_int("hot_pixels");
+  s.sensor.noise.hot_rate_hz = p.get("hot_rate");
+  s.sensor.step.max_step_px = p.get("max_step_px");
+  s.sensor.step.max_step_us = static_cast<Micros>(std::llround(p.get("max_step_us")));
+  s.scene.psf_px = p.get("psf_px");
+  s.scene.background.sky_gradient = p.get("sky_gradient");
+  s.scene.background.sky_clouds = p.get("sky_clouds");
+  s.duration_us = static_cast<Micros>(std::llround(p.get("duration_s") * 1e6));
+  s.truth_interval_us = static_cast<Micros>(std::llround(p.get("truth_interval_us")));
+  s.visible_min_px = p.get("visible_min_px");
+  return s;
+}
+
+// Near-parallel lines across the whole frame, spread along the normal of
+// the mean direction; returns that normal (the axis of camera moves).
+Vec2 add_parallel_lines(Scenario& s, const SimParams& p, Rng& rng) {
+  const int n = p.get_int("lines");
+  require(n >= 1 && n <= 1000, "1 <= lines <= 1000");
+  const double width = p.get("width_px"), contrast = p.get("contrast");
+  require(width > 0, "width_px > 0");
+  require(contrast >= 0 && contrast < 1, "0 <= contrast < 1");
+  const double angle = p.get("angle_deg") * kDeg;
+  const Vec2 normal{-std::sin(angle), std::cos(angle)};
+  for (int i = 0; i < n; ++i) {
+    const double k = i - (n - 1) / 2.0;
+    LineSpec l;
+    l.point = s.scene.centre() + normal * (k * p.get("spacing_px"));
+    l.angle = angle + k * p.get("angle_spread_deg") * kDeg;
+    l.width_px = width * rng.uniform(0.85, 1.15);
+    l.contrast = contrast;
+    l.parallax = 1.0 + k * p.get("parallax_spread");
+    require(l.parallax > 0, "parallax_spread small enough that every parallax is > 0");
+    s.scene.lines.push_back(l);
+  }
+  return normal;
+}
+
+MovePlan move_plan(const SimParams& p) {
+  MovePlan m;
+  m.duration_s = p.get("duration_s");
+  m.range_px = p.get("range_px");
+  m.speed_px_s = p.get("speed_px_s");
+  m.move_min_px = p.get("move_min_px");
+  m.pause_prob = p.get("pause_prob");
+  m.pause_min_s = p.get("pause_min_s");
+  m.pause_max_s = p.get("pause_max_s");
+  m.roll_rad = p.get("roll_deg") * kDeg;
+  require(m.pause_prob >= 0 && m.pause_prob <= 1, "0 <= pause_prob <= 1");
+  require(m.pause_min_s >= 0 && m.pause_max_s >= m.pause_min_s, "0 <= pause_min_s <= pause_max_s");
+  return m;
+}
+
+// Camera translation along `axis` by the planned position.
+void apply_moves(Scenario& s, const PlannedMoves& moves, Vec2 axis) {
+  for (const auto& k : moves.position.keys()) {
+    s.scene.motion.tx.add(k.t, axis.x * k.value, axis.x * k.slope);
+    s.scene.motion.ty.add(k.t, axis.y * k.value, axis.y * k.slope);
+  }
+  s.scene.motion.roll = moves.roll;
+}
+
+void reset_motion(Scenario& s) { s.scene.motion = CameraMotion{Curve(), Curve(), Curve(), Curve(), Curve()}; }
+
+// ---- powerline-flight
+void declare_powerline(SimParams& p) {
+  declare_common(p, 60);
+  declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
+  declare_moves(p, 80, 70, 0.5, 3);
+}
+Scenario build_powerline(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
+  Scenario s = common(p, sensor);
+  Rng rng(seed, Stream::Scene);
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  reset_motion(s);
+  apply_moves(s, plan_moves(move_plan(p), rng), axis);
+  s.scene.motion.pan_x = Curve(0.0);
+  s.scene.motion.pan_y = Curve(0.0);
+  return s;
+}
+
+// ---- rope-yaw
+void declare_rope(SimParams& p) {
+  declare_common(p, 10);
+  p.declare("angle_deg", 80, "image angle of the rope, deg");
+  p.declare("width_px", 3.0, "rope width, px");
+  p.declare("contrast", 0.55, "fraction of the sky's light the rope blocks");
+  p.declare("amplitude_px", 60, "yaw oscillation: image shift amplitude, px");
+  p.declare("frequency_hz", 1.5, "yaw oscillation frequency, Hz");
+  p.declare("amplitude_jitter", 0.2, "relative random variation of each swing's amplitude and duration");
+  p.declare("swing_deg", 3, "rope swing (angle oscillation) amplitude, deg");
+  p.declare("swing_hz", 0.4, "rope swing frequency, Hz");
+}
+Scenario build_rope(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
+  Scenario s = common(p, sensor);
+  Rng rng(seed, Stream::Scene);
+  const double amp = p.get("amplitude_px"), f = p.get("frequency_hz"), jit = p.get("amplitude_jitter");
+  require(amp > 0 && f > 0 && jit >= 0 && jit < 1, "amplitude_px > 0, frequency_hz > 0, 0 <= amplitude_jitter < 1");
+  LineSpec l;
+  l.point = s.scene.centre();
+  l.angle = p.get("angle_deg") * kDeg;
+  l.width_px = p.get("width_px");
+  l.contrast = p.get("contrast");
+  require(l.width_px > 0 && l.contrast >= 0 && l.contrast < 1, "width_px > 0, 0 <= contrast < 1");
+  s.scene.lines.push_back(l);
+  reset_motion(s);
+  // Yaw: the image shifts along x; extremes at every half period, where the
+  // direction changes within a few tens of milliseconds.
+  const double duration = p.get("duration_s");
+  double t = 0, sign = 1;
+  s.scene.motion.pan_x.add(0, 0, 2 * M_PI * f * amp);
+  t = 0.25 / f;
+  while (true) {
+    s.scene.motion.pan_x.add(t, sign * amp * rng.uniform(1 - jit, 1 + jit), 0);
+    if (t > duration) break;
+    t += 0.5 / f * rng.uniform(1 - jit, 1 + jit);
+    sign = -sign;
+  }
+  const double swing = p.get("swing_deg") * kDeg, fs = p.get("swing_hz");
+  require(fs > 0, "swing_hz > 0");
+  for (double ts = 0; ts <= duration + 1 / fs; ts += 0.05) {
+    const double w = 2 * M_PI * fs;
+    s.scene.motion.roll.add(ts, swing * std::sin(w * ts), swing * w * std::cos(w * ts));
+  }
+  s.scene.motion.tx = Curve(0.0);
+  s.scene.motion.ty = Curve(0.0);
+  s.scene.motion.pan_y = Curve(0.0);
+  return s;
+}
+
+// ---- parallel-pass
+void declare_parallel(SimParams& p) {
+  declare_common(p, 20);
+  declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
+  p.declare("cross_speed_px_s", 5, "image speed across the lines (the flight is almost parallel to them), px/s");
+  p.declare("roll_deg", 1, "camera roll wobble amplitude, deg");
+  p.declare("roll_period_s", 7, "camera roll wobble period, s");
+}
+Scenario build_parallel(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
+  Scenario s = common(p, sensor);
+  Rng rng(seed, Stream::Scene);
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  reset_motion(s);
+  const double duration = p.get("duration_s"), v = p.get("cross_speed_px_s");
+  // Constant drift across the lines (travel along them is invisible).
+  s.scene.motion.tx.add(0, -axis.x * v * duration / 2, axis.x * v);
+  s.scene.motion.ty.add(0, -axis.y * v * duration / 2, axis.y * v);
+  s.scene.motion.tx.add(duration, axis.x * v * duration / 2, axis.x * v);
+  s.scene.motion.ty.add(duration, axis.y * v * duration / 2, axis.y * v);
+  const double roll = p.get("roll_deg") * kDeg, period = p.get("roll_period_s");
+  require(period > 0, "roll_period_s > 0");
+  const double phase = rng.uniform(0, 2 * M_PI);
+  for (double ts = 0; ts <= duration + 0.1; ts += 0.05) {
+    const double w = 2 * M_PI / period;
+    s.scene.motion.roll.add(ts, roll * std::sin(w * ts + phase), roll * w * std::cos(w * ts + phase));
+  }
+  s.scene.motion.pan_x = Curve(0.0);
+  s.scene.motion.pan_y = Curve(0.0);
+  return s;
+}
+
+// ---- texture-clutter
+void declare_texture(SimParams& p) {
+  declare_common(p, 10);
+  declare_lines(p, 2, 70, 10, 1.0, 2.0, 0.5);
+  declare_moves(p, 80, 60, 0.0, 2);
+  p.declare("texture_rows", 0.55, "fraction of the image (from the bottom) that shows textured ground");
+  p.declare("texture_contrast", 0.3, "standard deviation of the ground texture, log units");
+  p.declare("texture_feature_px", 16, "feature size of the ground texture, px");
+  p.declare("texture_strokes", 1500, "dark strokes (twigs, edges) in the 1024 x 1024 px ground texture");
+  p.declare("stroke_contrast", 0.5, "fraction of light a stroke blocks");
+  p.declare("texture_parallax", 0.5, "parallax of the ground (smaller: farther than the lines)");
+  p.declare("texture_offset", -0.7, "ground brightness relative to the sky, log units");
+}
+Scenario build_texture(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
+  Scenario s = common(p, sensor);
+  Rng rng(seed, Stream::Scene);
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  reset_motion(s);
+  apply_moves(s, plan_moves(move_plan(p), rng), axis);
+  s.scene.motion.pan_x = Curve(0.0);
+  s.scene.motion.pan_y = Curve(0.0);
+  TextureSpec ts;
+  ts.contrast = p.get("texture_contrast");
+  ts.feature_px = p.get("texture_feature_px");
+  ts.strokes = p.get_int("texture_strokes");
+  ts.stroke_contrast = p.get("stroke_contrast");
+  const double rows = p.get("texture_rows");
+  require(rows >= 0 && rows <= 1, "0 <= texture_rows <= 1");
+  require(ts.contrast >= 0 && ts.feature_px >= 2 && ts.strokes >= 0, "texture_contrast >= 0, feature >= 2, strokes >= 0");
+  require(ts.stroke_contrast >= 0 && ts.stroke_contrast < 1, "0 <= stroke_contrast < 1");
+  require(p.get("texture_parallax") > 0, "texture_parallax > 0");
+  s.scene.background.texture = std::make_shared<Texture>(ts, seed);
+  s.scene.background.texture_parallax = p.get("texture_parallax");
+  s.scene.background.texture_row = static_cast<int>(std::lround(sensor.height * (1.0 - rows)));
+  s.scene.background.texture_offset = p.get("texture_offset");
+  return s;
+}
+
+// ---- dense-64
+void declare_dense(SimParams& p) {
+  declare_common(p, 5);
+  p.declare("lines", 64, "number of line segments");
+  p.declare("length_min_px", 40, "shortest segment, px");
+  p.declare("length_max_px", 120, "longest segment, px");
+  p.declare("width_min_px", 1.5, "thinnest segment, px");
+  p.declare("width_max_px", 3.0, "widest segment, px");
+  p.declare("contrast", 0.5, "fraction of the sky's light a segment blocks");
+  p.declare("speed_px_s", 60, "typical image speed of the camera wandering, px/s");
+  p.declare("range_px", 30, "camera wandering range, px");
+  p.declare("roll_deg", 8, "camera roll wandering range, deg");
+}
+Scenario build_dense(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
+  Scenario s = common(p, sensor);
+  Rng rng(seed, Stream::Scene);
+  const int n = p.get_int("lines");
+  require(n >= 1 && n <= 100000, "1 <= lines <= 100000");
+  const double lmin = p.get("length_min_px"), lmax = p.get("length_max_px");
+  const double wmin = p.get("width_min_px"), wmax = p.get("width_max_px");
+  require(lmin > 0 && lmax >= lmin && wmin > 0 && wmax >= wmin, "0 < length_min <= length_max, 0 < width_min <= width_max");
+  for (int i = 0; i < n; ++i) {
+    LineSpec l;
+    l.point = {rng.uniform(0, sensor.width - 1.0), rng.uniform(0, sensor.height - 1.0)};
+    l.angle = rng.uniform(-M_PI / 2, M_PI / 2);
+    l.half_length = rng.uniform(lmin, lmax) / 2;
+    l.width_px = rng.uniform(wmin, wmax);
+    l.contrast = p.get("contrast");
+    l.parallax = rng.uniform(0.8, 1.2);
+    s.scene.lines.push_back(l);
+  }
+  reset_motion(s);
+  const double d = p.get("duration_s"), range = p.get("range_px"), speed = p.get("speed_px_s");
+  s.scene.motion.tx = plan_wander(d, range, speed, rng);
+  s.scene.motion.ty = plan_wander(d, range, speed, rng);
+  const double roll = p.get("roll_deg") * kDeg;
+  s.scene.motion.roll = roll > 0 ? plan_wander(d, roll, roll * speed / range, rng) : Curve(0.0);
+  s.scene.motion.pan_x = Curve(0.0);
+  s.scene.motion.pan_y = Curve(0.0);
+  return s;
+}
+
+struct Entry {
+  ScenarioInfo info;
+  std::function<void(SimParams&)> declare;
+  std::function<Scenario(const SimParams&, SensorSize, std::uint64_t)> build;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> e = {
+      {{"powerline-flight", "3 near-parallel power lines across the frame; flight with moves, slow turns and pauses"},
+       declare_powerline, build_powerline},
+      {{"rope-yaw", "one rope, fast yaw oscillation: swift direction changes"}, declare_rope, build_rope},
+      {{"parallel-pass", "flight almost parallel to 3 lines: slow drift across them, few events"}, declare_parallel,
+       build_parallel},
+      {{"texture-clutter", "2 lines over moving textured ground with twigs: the spurious-line case"}, declare_texture,
+       build_texture},
+      {{"dense-64", "64 line segments, random angles, wandering camera: throughput and scaling"}, declare_dense,
+       build_dense},
+  };
+  return e;
+}
+
+const Entry& entry(const std::string& name) {
+  for (const Entry& e : entries()) {
+    if (e.info.name == name) return e;
+  }
+  std::string known;
+  for (const Entry& e : entries()) known += (known.empty() ? "" : ", ") + e.info.name;
+  throw std::invalid_argument("unknown scenario \"" + name + "\" (known: " + known + ")");
+}
+
+}  // namespace
+
+const std::vector<ScenarioInfo>& scenario_list() {
+  static const std::vector<ScenarioInfo> list = [] {
+    std::vector<ScenarioInfo> l;
+    for (const Entry& e : entries()) l.push_back(e.info);
+    return l;
+  }();
+  return list;
+}
+
+SimParams scenario_params(const std::string& scenario) {
+  SimParams p;
+  entry(scenario).declare(p);
+  return p;
+}
+
+Scenario build_scenario(const std::string& scenario, const SimParams& params, SensorSize sensor, std::uint64_t seed) {
+  if (sensor.width < 1 || sensor.height < 1 || sensor.width > 65535 || sensor.height > 65535) {
+    throw std::invalid_argument("bad sensor size");
+  }
+  return entry(scenario).build(params, sensor, seed);
+}
+
+}  // namespace pltrack::sim
