@@ -138,11 +138,11 @@ class Aedat4Reader final : public EventReader {
       const std::int64_t x = get_le_signed(e + 8, 2);
       const std::int64_t y = get_le_signed(e + 10, 2);
       const auto p = static_cast<std::uint8_t>(e[12] != 0);
+      const std::uint64_t index = elem_++;
       auto where = [&] {
         return byte_at(packet_offset_) + " (packet of stream " + std::to_string(event_stream_) + ", event " +
-               std::to_string(elem_) + ")";
+               std::to_string(index) + ")";
       };
-      ++elem_;
       if (t < 0 || t > (Micros{1} << 62)) validator_.fail(where(), "timestamp " + std::to_string(t) + " us out of range");
       if (validator_.accept(t, x, y, where)) {
         out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});

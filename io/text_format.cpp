@@ -55,6 +55,14 @@ namespace {
 constexpr std::size_t kChunk = 1 << 20;
 constexpr std::size_t kMaxLine = 4096;
 
+// A field quoted in an error message: at most 40 bytes, control bytes as '?'.
+std::string clip(std::string_view f) {
+  std::string out;
+  for (char c : f.substr(0, 40)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  if (f.size() > 40) out += "...";
+  return out;
+}
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 class TextReader final : public EventReader {
@@ -84,6 +92,9 @@ class TextReader final : public EventReader {
       const void* nl = std::memchr(start, '\n', end_ - begin_);
       if (nl) {
         const std::size_t len = static_cast<const char*>(nl) - start;
+        if (len > kMaxLine) {
+          validator_.fail("line " + std::to_string(line_no_ + 1), "line longer than " + std::to_string(kMaxLine) + " bytes");
+        }
         line = std::string_view(start, len);
         begin_ += len + 1;
         ++line_no_;
@@ -91,6 +102,9 @@ class TextReader final : public EventReader {
       }
       if (eof_) {
         if (begin_ == end_) return false;
+        if (end_ - begin_ > kMaxLine) {
+          validator_.fail("line " + std::to_string(line_no_ + 1), "line longer than " + std::to_string(kMaxLine) + " bytes");
+        }
         line = std::string_view(start, end_ - begin_);  // last line without '\n'
         begin_ = end_;
         ++line_no_;
@@ -128,10 +142,10 @@ class TextReader final : public EventReader {
     skip_space();
     auto where = [&] { return "line " + std::to_string(line_no_); };
     if (f_p.empty() || i != line.size()) {
-      validator_.fail(where(), "expected 4 fields \"t x y p\", got \"" + std::string(line.substr(0, 80)) + "\"");
+      validator_.fail(where(), "expected 4 fields \"t x y p\", got \"" + clip(line) + "\"");
     }
     const auto t = parse_decimal_seconds(f_t);
-    if (!t) validator_.fail(where(), "bad timestamp \"" + std::string(f_t) + "\" (decimal seconds expected)");
+    if (!t) validator_.fail(where(), "bad timestamp \"" + clip(f_t) + "\" (decimal seconds expected)");
     const std::int64_t x = parse_coordinate(f_x, "x");
     const std::int64_t y = parse_coordinate(f_y, "y");
     std::uint8_t p = 0;
@@ -140,7 +154,7 @@ class TextReader final : public EventReader {
     } else if (f_p == "0" || f_p == "-1") {
       p = 0;
     } else {
-      validator_.fail(where(), "bad polarity \"" + std::string(f_p) + "\" (0, 1 or -1 expected)");
+      validator_.fail(where(), "bad polarity \"" + clip(f_p) + "\" (0, 1 or -1 expected)");
     }
     if (validator_.accept(*t, x, y, where)) {
       out.push_back(Event{*t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
@@ -153,7 +167,7 @@ class TextReader final : public EventReader {
     auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
     if (!digits_only || ec != std::errc() || ptr != f.data() + f.size()) {
       validator_.fail("line " + std::to_string(line_no_),
-                      std::string("bad ") + name + " coordinate \"" + std::string(f) + "\"");
+                      std::string("bad ") + name + " coordinate \"" + clip(f) + "\"");
     }
     return v;
   }

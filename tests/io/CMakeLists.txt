@@ -1,0 +1,10 @@
+pltrack_add_test(test_io
+  SOURCES
+    test_shared_data.cpp
+    test_text.cpp
+    test_binary.cpp
+    test_evt.cpp
+    test_aedat4.cpp
+    test_cross_format.cpp
+    test_cli.cpp
+  LIBS pltrack_pipeline PkgConfig::LZ4 PkgConfig::ZSTD)

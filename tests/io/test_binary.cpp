@@ -1,0 +1,121 @@
+// Round trips through the writers, and the binary reader's errors.
+#include <gtest/gtest.h>
+
+#include "io/binary_format.hpp"
+#include "io/writer.hpp"
+#include "tests/io/io_test_util.hpp"
+#include "tests/io/sample_files.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace pltrack::test {
+namespace {
+
+// Reads `in` and writes every event to `out` (format from the extension).
+void convert(const std::string& in, const std::string& out, const io::ReaderOptions& o = {}) {
+  auto r = io::open_events(in, o);
+  auto w = io::open_writer(out, r->sensor());
+  EventBatch b;
+  while (r->next_batch(b, 1000)) w->write(b);
+  w->finish();
+}
+
+const char* kCanonicalText =
+    "1744227144.732712 219 244 0\n"
+    "1744227144.732712 0 0 1\n"
+    "1744227144.732713 345 259 1\n"
+    "1744227145.000000 10 20 0\n";
+
+TEST(RoundTrip, TextBinaryTextIsByteIdentical) {
+  TempDir d;
+  write_bytes(d.file("a.txt"), kCanonicalText);
+  convert(d.file("a.txt"), d.file("a.bin"));
+  EXPECT_EQ(io::detect_format(d.file("a.bin")), io::Format::Binary);
+  EXPECT_EQ(read_bytes(d.file("a.bin")).size(), io::kBinaryHeaderBytes + 8 * 4);
+  convert(d.file("a.bin"), d.file("b.txt"));
+  EXPECT_EQ(read_bytes(d.file("b.txt")), kCanonicalText);
+  convert(d.file("a.bin"), d.file("b.bin"));
+  EXPECT_EQ(read_bytes(d.file("b.bin")), read_bytes(d.file("a.bin")));
+}
+
+TEST(RoundTrip, AprilTagFileTextBinaryText) {
+  PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
+  TempDir d;
+  convert(data_file("davis346_apriltag.txt"), d.file("a.bin"));
+  convert(d.file("a.bin"), d.file("a.txt"));
+  // The shared file is in the writer's canonical form (6 decimals).
+  const std::string original = read_bytes(data_file("davis346_apriltag.txt"));
+  const std::string back = read_bytes(d.file("a.txt"));
+  EXPECT_EQ(back.size(), original.size());
+  EXPECT_TRUE(back == original);
+  convert(d.file("a.bin"), d.file("b.bin"));
+  EXPECT_TRUE(read_bytes(d.file("b.bin")) == read_bytes(d.file("a.bin")));
+}
+
+TEST(RoundTrip, BinaryKeepsTheSensor) {
+  TempDir d;
+  write_bytes(d.file("a.txt"), "1.0 639 479 1\n");
+  io::ReaderOptions o;
+  o.sensor = SensorSize{640, 480};
+  convert(d.file("a.txt"), d.file("a.bin"), o);
+  const ReadResult r = read_all(d.file("a.bin"));
+  EXPECT_EQ(r.sensor, (SensorSize{640, 480}));
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0], (Event{1'000'000, 639, 479, 1}));
+}
+
+TEST(RoundTrip, FailedWriteLeavesTheOldFile) {
+  TempDir d;
+  write_bytes(d.file("out.bin"), "old content");
+  write_bytes(d.file("bad.txt"), "1.0 1 1 1\n1.1 1 1 1\n0.5 1 1 1\n");
+  EXPECT_THROW(convert(d.file("bad.txt"), d.file("out.bin")), io::InputError);
+  EXPECT_EQ(read_bytes(d.file("out.bin")), "old content");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(d.path())) ++files;
+  EXPECT_EQ(files, 2u) << "temporary file left behind";
+}
+
+std::string binary_header(int w, int h, std::uint32_t flags = 0, std::int64_t t_base = 0) {
+  std::string s(io::kBinaryMagic, 8);
+  sample::put_le(s, static_cast<std::uint64_t>(w), 2);
+  sample::put_le(s, static_cast<std::uint64_t>(h), 2);
+  sample::put_le(s, flags, 4);
+  sample::put_le(s, static_cast<std::uint64_t>(t_base), 8);
+  return s;
+}
+
+TEST(BinaryReader, CorruptFiles) {
+  TempDir d;
+  auto check = [&](const std::string& name, const std::string& bytes, std::initializer_list<std::string> parts) {
+    write_bytes(d.file(name), bytes);
+    SCOPED_TRACE(name);
+    try {
+      auto r = io::open_binary_reader(d.file(name), {});
+      EventBatch b;
+      while (r->next_batch(b, 100)) {
+      }
+      ADD_FAILURE() << "no error";
+    } catch (const io::InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(d.file(name) + ": ", 0), 0u) << msg;
+      for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << p << " not in " << msg;
+    }
+  };
+  check("short.bin", std::string(io::kBinaryMagic, 8) + "abc", {"byte 11", "truncated header"});
+  check("magic.bin", "PLTRKEV2" + binary_header(346, 260).substr(8), {"byte 0", "bad magic"});
+  check("size.bin", binary_header(0, 260), {"byte 8", "bad sensor size"});
+  check("huge.bin", binary_header(65535, 65535), {"byte 8", "bad sensor size"});
+  check("flags.bin", binary_header(346, 260, 7), {"byte 12", "unknown flags"});
+  std::string rec = binary_header(346, 260);
+  sample::put_le(rec, 5, 8);
+  check("partial.bin", rec + "abc", {"byte 32", "truncated event record"});
+  std::string outside = binary_header(346, 260);
+  sample::put_le(outside, (std::uint64_t{400} << 40), 8);
+  check("outside.bin", outside, {"byte 24", "outside the 346x260 sensor"});
+  std::string back = binary_header(346, 260);
+  sample::put_le(back, 10, 8);
+  sample::put_le(back, 9, 8);
+  check("back.bin", back, {"byte 32", "goes backwards"});
+}
+
+}  // namespace
+}  // namespace pltrack::test
