@@ -1,5 +1,6 @@
 #include "io/binary_format.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -43,7 +44,7 @@ class BinaryReader final : public EventReader {
       validator_.fail("byte " + std::to_string(kBinaryHeaderBytes + body / 8 * 8),
                       "truncated event record (file size is not 24 + 8 n bytes)");
     }
-    buf_.resize(kChunkEvents * 8);
+    buf_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(body, kChunkEvents * 8)));
   }
 
   bool next_batch(EventBatch& out, std::size_t max_events) override {

@@ -47,14 +47,14 @@ bool looks_like_text(const char* data, std::size_t n) {
 
 Format detect_format(const std::string& path) {
   InputFile f(path);
-  std::string head(kPropheseeMaxHeaderBytes, '\0');
+  std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(f.size() + 1, kPropheseeMaxHeaderBytes)), '\0');
   const std::size_t n = f.read(head.data(), head.size());
   head.resize(n);
   if (n == 0) throw InputError(path + ": empty file (no events)");
   if (starts_with(head.data(), n, std::string_view(kBinaryMagic, 8))) return Format::Binary;
   if (starts_with(head.data(), n, "#!AER-DAT4.0")) return Format::Aedat4;
   if (head[0] == '%') {
-    const PropheseeHeader h = parse_prophesee_header(head, n < head.size(), path);
+    const PropheseeHeader h = parse_prophesee_header(head, n < kPropheseeMaxHeaderBytes, path);
     if (h.format) return *h.format;
     throw InputError(path + ": byte 0: Prophesee RAW header without an EVT 2.0 / 3.0 version line");
   }

@@ -3,6 +3,7 @@
 // and EVT 3.0 (16-bit) readers.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -18,7 +19,11 @@ class RawWordStream {
  public:
   static constexpr std::size_t kChunkBytes = std::size_t{1} << 18;  // 256 KiB
 
-  explicit RawWordStream(InputFile& file) : file_(file), buf_(kChunkBytes) { chunk_offset_ = file.offset(); }
+  explicit RawWordStream(InputFile& file)
+      : file_(file),
+        buf_(static_cast<std::size_t>(
+            std::max<std::uint64_t>(std::min<std::uint64_t>(file.size() - std::min(file.size(), file.offset()), kChunkBytes), 8))),
+        chunk_offset_(file.offset()) {}
 
   // Returns false at the end of the data; throws InputError for a partial
   // last word.

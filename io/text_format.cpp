@@ -1,5 +1,6 @@
 #include "io/text_format.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <vector>
@@ -69,7 +70,8 @@ class TextReader final : public EventReader {
  public:
   TextReader(const std::string& path, const ReaderOptions& options)
       : file_(path), validator_(path, options.sensor.value_or(SensorSize{}), options.drop_invalid) {
-    buf_.resize(kChunk + kMaxLine);
+    // Small files get a small buffer; a line never spans more than kMaxLine.
+    buf_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(file_.size(), kChunk)) + kMaxLine + 1);
   }
 
   bool next_batch(EventBatch& out, std::size_t max_events) override {
