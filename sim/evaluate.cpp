@@ -217,22 +217,28 @@ Quality evaluate(std::vector<TrackSample> tracks, const std::vector<TruthRow>& t
     track_taken.assign(n_tracks, false);
     line_taken.assign(states.size(), false);
     std::vector<bool> in_gate(n_tracks, false);
-    for (const Cand& c : cands) {
-      in_gate[c.track] = true;
-      if (track_taken[c.track] || line_taken[c.line]) continue;
-      track_taken[c.track] = line_taken[c.line] = true;
-      const std::int64_t id = tracks[first + c.track].id;
-      LineAcc& la = acc[c.line];
-      ++la.covered;
-      ++la.id_ticks[id];
-      if (la.last_id >= 0 && la.last_id != id) ++la.switches;
-      la.last_id = id;
-      la.sq_pos += c.dist * c.dist;
-      la.sq_ang += c.ang * c.ang;
-      sq_pos += c.dist * c.dist;
-      sq_ang += c.ang * c.ang;
-      ++ids[id].matched;
-      ++q.matched_rows;
+    // Pass 0 keeps last tick's correspondences that are still within the
+    // gates (as CLEAR-MOT does: a duplicate never steals a line from the
+    // track that had it); pass 1 matches the rest greedily by cost.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const Cand& c : cands) {
+        in_gate[c.track] = true;
+        if (track_taken[c.track] || line_taken[c.line]) continue;
+        const std::int64_t id = tracks[first + c.track].id;
+        LineAcc& la = acc[c.line];
+        if (pass == 0 && la.last_id != id) continue;
+        track_taken[c.track] = line_taken[c.line] = true;
+        ++la.covered;
+        ++la.id_ticks[id];
+        if (la.last_id >= 0 && la.last_id != id) ++la.switches;
+        la.last_id = id;
+        la.sq_pos += c.dist * c.dist;
+        la.sq_ang += c.ang * c.ang;
+        sq_pos += c.dist * c.dist;
+        sq_ang += c.ang * c.ang;
+        ++ids[id].matched;
+        ++q.matched_rows;
+      }
     }
     for (std::size_t a = 0; a < n_tracks; ++a) {
       ++ids[tracks[first + a].id].evaluated;
@@ -303,10 +309,12 @@ Quality evaluate(std::vector<TrackSample> tracks, const std::vector<TruthRow>& t
       ++q.true_lines;
       id_sum += lq.ids;
       if (lq.ids == 1) ++q.lines_with_one_id;
+      q.main_id_fraction += lq.main_id_fraction;
     }
     q.lines.push_back(lq);
   }
   q.ids_per_true_line = ratio(static_cast<double>(id_sum), static_cast<double>(q.true_lines));
+  q.main_id_fraction = ratio(q.main_id_fraction, static_cast<double>(q.true_lines));
   return q;
 }
 
@@ -326,6 +334,7 @@ std::string Quality::json(const EvalOptions& o) const {
       .add("mean_true_lifetime_s", mean_true_lifetime_s, 3)
       .add("true_lines", true_lines)
       .add("lines_with_one_id", lines_with_one_id)
+      .add("main_id_fraction", main_id_fraction, 4)
       .add("coverage_moving", coverage_moving, 4)
       .add("coverage_still", coverage_still, 4)
       .add("moving_pairs", moving_pairs)

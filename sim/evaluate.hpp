@@ -61,6 +61,7 @@ struct Quality {
   double mean_true_lifetime_s = 0;
   double ids_per_true_line = 0;
   std::uint64_t lines_with_one_id = 0;
+  double main_id_fraction = 0;          // mean over true lines of LineQuality::main_id_fraction
   std::uint64_t id_switches = 0;
   double coverage = 0, coverage_moving = 0, coverage_still = 0;
   std::uint64_t moving_pairs = 0, still_pairs = 0;

@@ -15,7 +15,7 @@ namespace pltrack::sim {
 
 struct StepModel {
   double max_step_px = 0.2;    // nothing moves more than this per step
-  Micros max_step_us = 1000;   // and no step is longer than this
+  Micros max_step_us = 5000;   // and no step is longer than this
 };
 
 struct SensorSettings {
