@@ -15,6 +15,7 @@ option(PLTRACK_WERROR "Treat warnings as errors" OFF)
 option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PLTRACK_BUILD_TESTS "Build the tests" ON)
 option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
+option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
 
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
@@ -35,6 +36,10 @@ set(PLTRACK_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(io)
 add_subdirectory(reference)
+if(PLTRACK_OPENCL)
+  find_package(OpenCL REQUIRED)  # -DPLTRACK_OPENCL=OFF builds without the opencl backend
+  add_subdirectory(host)
+endif()
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(apps)

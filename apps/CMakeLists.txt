@@ -5,6 +5,7 @@ add_executable(pltrack
   cmd_convert.cpp
   cmd_simulate.cpp
   cmd_evaluate.cpp
+  cmd_devices.cpp
 )
 target_link_libraries(pltrack PRIVATE pltrack_pipeline pltrack_sim)
 # The CLI lands at build/pltrack.

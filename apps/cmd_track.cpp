@@ -42,7 +42,15 @@ int cmd_track(Args& args) {
       throw UsageError("bad --batch \"" + *b + "\"");
     }
   }
-  if (auto d = args.value("--device")) o.device = std::stoi(*d);
+  if (auto d = args.value("--device")) {
+    try {
+      o.device = std::stoi(*d);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --device \"" + *d + "\"");
+    }
+    if (o.device < 0) throw UsageError("--device must be >= 0");
+  }
+  o.kernels_dir = args.value("--kernels-dir").value_or("");
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");
@@ -57,6 +65,7 @@ int cmd_track(Args& args) {
                  o.input.c_str(), static_cast<unsigned long long>(f.events),
                  static_cast<unsigned long long>(f.passed_filter), static_cast<unsigned long long>(f.lines_with_id),
                  f.mean_lifetime_s, f.median_lifetime_s, f.wall_s, f.events_per_s, o.backend.c_str());
+    if (!f.backend_members.empty()) std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), f.backend_members.c_str());
   }
   return 0;
 }

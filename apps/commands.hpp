@@ -12,6 +12,7 @@ int cmd_params(Args& args);
 int cmd_simulate(Args& args);
 int cmd_evaluate(Args& args);
 int cmd_convert(Args& args);
+int cmd_devices(Args& args);
 
 struct Command {
   const char* name;

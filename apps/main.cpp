@@ -13,7 +13,8 @@ namespace {
 const Command kCommands[] = {
     {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
      "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
-    {"track", "pltrack track FILE [--sensor S] [--backend reference] [--no-hibernation] [--params F.json] "
+    {"track", "pltrack track FILE [--sensor S] [--backend reference|opencl] [--batch N] [--device N] "
+              "[--kernels-dir DIR] [--no-hibernation] [--params F.json] "
               "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
      "run the line tracker over an event file", cmd_track},
     {"params", "pltrack params [--params F.json] [--set name=value]...",
@@ -26,6 +27,8 @@ const Command kCommands[] = {
      "tracking quality of tracks against ground truth, as one JSON object", cmd_evaluate},
     {"convert", "pltrack convert IN OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--quiet]",
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
+    {"devices", "pltrack devices",
+     "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
 };
 
 void print_help() {

@@ -4,3 +4,6 @@ add_library(pltrack_pipeline
 )
 target_include_directories(pltrack_pipeline PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_pipeline PUBLIC pltrack_reference pltrack_io)
+if(TARGET pltrack_opencl)
+  target_link_libraries(pltrack_pipeline PUBLIC pltrack_opencl)  # defines PLTRACK_HAVE_OPENCL
+endif()

@@ -8,13 +8,27 @@
 #include "pipeline/recorder.hpp"
 #include "reference/reference_backend.hpp"
 #include "reference/tracker.hpp"
+#ifdef PLTRACK_HAVE_OPENCL
+#include "host/opencl_backend.hpp"
+#endif
 
 namespace pltrack {
 
 std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
-                                      const TrackOptions&) {
+                                      const TrackOptions& options) {
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference)");
+#ifdef PLTRACK_HAVE_OPENCL
+  if (name == "opencl") {
+    opencl::RuntimeOptions ro;
+    ro.device = options.device;
+    ro.kernels_dir = options.kernels_dir;
+    return std::make_unique<opencl::OpenClBackend>(opencl::make_runtime(ro), sensor, params);
+  }
+  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference, opencl)");
+#else
+  (void)options;
+  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference; built without OpenCL)");
+#endif
 }
 
 namespace {
@@ -85,6 +99,7 @@ TrackFigures run_track(const TrackOptions& o) {
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = recorder.track_rows();
   f.summary_json = summary_json(o, *reader, tracker, recorder, f);
+  f.backend_members = tracker.backend().summary_members();
   recorder.commit();
   if (!o.summary_path.empty()) io::write_file_atomic(o.summary_path, f.summary_json + "\n");
   return f;

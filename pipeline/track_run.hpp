@@ -19,7 +19,8 @@ struct TrackOptions {
   Params params;
   std::string backend = "reference";
   std::size_t batch = 1 << 16;  // max events per microbatch
-  int device = -1;              // OpenCL device index (-1: default)
+  int device = -1;              // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
+  std::string kernels_dir;      // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
   std::string tracks_path;      // empty: not written
   std::string labels_path;
   std::string summary_path;
@@ -35,6 +36,7 @@ struct TrackFigures {
   double events_per_s = 0;
   std::uint64_t track_rows = 0;
   std::string summary_json;  // what --summary writes
+  std::string backend_members;  // the backend's own summary members (JSON "k": v, ...), or empty
 };
 
 // Builds a backend by name: "reference", or "opencl" where it is built in.

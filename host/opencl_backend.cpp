@@ -1,0 +1,309 @@
+#include "host/opencl_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "io/json_writer.hpp"
+#include "host/verdict.hpp"
+#include "reference/match.hpp"
+
+namespace pltrack::opencl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+OpenClBackend::OpenClBackend(std::shared_ptr<const Runtime> runtime, SensorSize sensor, const Params& params,
+                             const OpenClOptions& options)
+    : runtime_(std::move(runtime)),
+      sensor_(sensor),
+      params_(params),
+      options_(options),
+      queue_(runtime_->context(), runtime_->device(), CL_QUEUE_PROFILING_ENABLE),
+      filter_(*runtime_, queue_, sensor, FilterParams::from(params)),
+      match_(*runtime_, queue_) {
+  params_.validate();
+}
+
+void OpenClBackend::prepare(const EventBatch& events) {
+  try {
+    filter_.enqueue(events, batch_, prof_);
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe(e, "OpenCL filter"));
+  }
+  pass_ready_ = false;
+  ++counters_.filter_batches;
+}
+
+void OpenClBackend::wait_filter() {
+  if (pass_ready_) return;
+  batch_.pass_ready.wait();
+  pass_ready_ = true;
+}
+
+void OpenClBackend::sync_snapshot(const TrackerCore& core) {
+  const auto start = Clock::now();
+  if (!have_snapshot_ || core.snapshot_epoch() != epoch_) {
+    // A tick ran: every geometry may have changed, indices were compacted.
+    have_snapshot_ = true;
+    epoch_ = core.snapshot_epoch();
+    anchor_ = core.next_tick() - params_.refit_interval_us;
+    line_recs_.clear();
+    cluster_recs_.clear();
+    line_cells_.clear();
+    cluster_cells_.clear();
+    lines_on_device_ = clusters_on_device_ = 0;
+    grid_dirty_ = true;
+    ++counters_.snapshot_epochs;
+  }
+  // Every event of this tick interval has t in [anchor, anchor + span].
+  const Micros span = params_.refit_interval_us;
+  const RecordWindow w{anchor_, span, sensor_};
+  const auto& lines = core.lines();
+  const auto& clusters = core.clusters();
+  for (std::size_t j = line_recs_.size(); j < lines.size(); ++j) {
+    line_recs_.push_back(line_record(lines[j].geom, w, params_.line_add_distance_px));
+    line_cells_.push_back(box_cells(line_box(lines[j].geom, anchor_, anchor_ + span), sensor_));
+    grid_dirty_ = true;
+  }
+  for (std::size_t j = cluster_recs_.size(); j < clusters.size(); ++j) {
+    const Cluster& c = clusters[j];
+    cluster_recs_.push_back(cluster_record(c.geom, c.alive, w, params_.cluster_add_distance_px));
+    cluster_cells_.push_back(box_cells(cluster_box(c.geom, c.alive), sensor_));
+    grid_dirty_ = true;
+  }
+  host_snapshot_s_ += seconds_since(start);
+  match_.upload(line_recs_, lines_on_device_, cluster_recs_, clusters_on_device_, prof_);
+  lines_on_device_ = line_recs_.size();
+  clusters_on_device_ = cluster_recs_.size();
+}
+
+namespace {
+
+// CSR of the objects per cell, in index order (so every cell lists ascending indices).
+void fill_csr(const std::vector<CellRange>& cells, int gw, std::size_t n_cells, std::vector<std::uint32_t>& start,
+              std::vector<std::int32_t>& items) {
+  start.assign(n_cells + 1, 0);
+  for (const CellRange& r : cells) {
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) ++start[static_cast<std::size_t>(cy * gw + cx) + 1];
+    }
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
+  items.assign(start[n_cells], 0);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t j = 0; j < cells.size(); ++j) {
+    const CellRange& r = cells[j];
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) items[fill[static_cast<std::size_t>(cy * gw + cx)]++] = static_cast<std::int32_t>(j);
+    }
+  }
+}
+
+}  // namespace
+
+void OpenClBackend::rebuild_grid() {
+  const auto start = Clock::now();
+  grid_.width = (sensor_.width + PL_GRID_CELL - 1) / PL_GRID_CELL;
+  grid_.height = (sensor_.height + PL_GRID_CELL - 1) / PL_GRID_CELL;
+  const std::size_t n_cells = static_cast<std::size_t>(grid_.width) * static_cast<std::size_t>(grid_.height);
+  fill_csr(line_cells_, grid_.width, n_cells, grid_.line_start, grid_.line_items);
+  fill_csr(cluster_cells_, grid_.width, n_cells, grid_.cluster_start, grid_.cluster_items);
+  host_snapshot_s_ += seconds_since(start);
+  match_.upload_grid(grid_, prof_);
+  grid_dirty_ = false;
+}
+
+void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
+  if (begin >= end) return;
+  wait_filter();
+  bool any_passed = false;
+  for (std::size_t i = begin; i < end && !any_passed; ++i) any_passed = batch_.pass_host[i] != 0;
+  if (!any_passed) {  // nothing to match: no launch
+    for (std::size_t i = begin; i < end; ++i) core.commit_rejected(ev[i]);
+    return;
+  }
+  try {
+    sync_snapshot(core);
+    if (ev.t[begin] < anchor_ || ev.t[end - 1] - anchor_ > params_.refit_interval_us) {
+      throw std::logic_error("OpenClBackend: a microbatch crosses a refit tick");
+    }
+    if (options_.use_grid && grid_dirty_) rebuild_grid();
+    main_lines_ = static_cast<int>(lines_on_device_);
+    main_clusters_ = static_cast<int>(clusters_on_device_);
+    const MatchRange range{0, main_lines_, 0, main_clusters_, options_.use_grid};
+    match_.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_);
+    ++counters_.match_launches;
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe(e, "OpenCL match"));
+  }
+  delta_lines_ = main_lines_;
+  delta_clusters_ = main_clusters_;
+  delta_list_.clear();
+  delta_cursor_ = 0;
+  line_boxes_.clear();
+  cluster_boxes_.clear();
+  line_pending_ = cluster_pending_ = 0;
+  boxed_lines_ = static_cast<std::size_t>(main_lines_);
+  boxed_clusters_ = static_cast<std::size_t>(main_clusters_);
+  host_mode_ = false;
+  const Micros t_last = ev.t[end - 1];
+
+  const auto start = Clock::now();
+  double excluded = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Event e = ev[i];
+    if (batch_.pass_host[i] == 0) {
+      core.commit_rejected(e);
+      continue;
+    }
+    if (core.lines().size() > boxed_lines_ || core.clusters().size() > boxed_clusters_) update_boxes(core, e.t, t_last);
+    if (!host_mode_ && hit(core, e, true)) {
+      const auto d = Clock::now();
+      try {
+        resolve_new_objects(core, ev, i, end);
+      } catch (const cl::Error& err) {
+        throw std::runtime_error(describe(err, "OpenCL match (delta)"));
+      }
+      excluded += seconds_since(d);
+    }
+    core.commit_filtered(e, verdict(core, e, i - begin, i));
+  }
+  host_commit_s_ += seconds_since(start) - excluded;
+  prof_.harvest();
+}
+
+void OpenClBackend::update_boxes(const TrackerCore& core, Micros t_now, Micros t_last) {
+  const auto& lines = core.lines();
+  for (std::size_t j = boxed_lines_; j < lines.size(); ++j) {
+    const Box b = line_box(lines[j].geom, t_now, t_last);
+    if (b.x0 < b.x1) line_boxes_.push_back({b, static_cast<int>(j)});
+  }
+  boxed_lines_ = lines.size();
+  const auto& clusters = core.clusters();
+  for (std::size_t j = boxed_clusters_; j < clusters.size(); ++j) {
+    const Box b = cluster_box(clusters[j].geom, clusters[j].alive);
+    if (b.x0 < b.x1) cluster_boxes_.push_back({b, static_cast<int>(j)});
+  }
+  boxed_clusters_ = clusters.size();
+  host_mode_ = false;  // new objects: decide again at their first hit
+}
+
+bool OpenClBackend::hit(const TrackerCore& core, const Event& e, bool pending_only) const {
+  const double ex = e.x, ey = e.y;
+  for (std::size_t q = pending_only ? line_pending_ : 0; q < line_boxes_.size(); ++q) {
+    if (line_boxes_[q].box.contains(ex, ey)) return true;
+  }
+  const auto& clusters = core.clusters();
+  for (std::size_t q = pending_only ? cluster_pending_ : 0; q < cluster_boxes_.size(); ++q) {
+    const IndexedBox& b = cluster_boxes_[q];
+    if (clusters[static_cast<std::size_t>(b.index)].alive && b.box.contains(ex, ey)) return true;
+  }
+  return false;
+}
+
+// Event i (and maybe later ones) can hit objects created in this microbatch
+// that no kernel result covers: either the host tests the few events that can
+// (host mode), or a delta launch tests every event that can hit any new object
+// against all new objects.
+void OpenClBackend::resolve_new_objects(const TrackerCore& core, const EventBatch& ev, std::size_t i, std::size_t end) {
+  std::size_t pending_hits = 0;
+  for (std::size_t j = i; j < end && pending_hits <= options_.host_hits_max; ++j) {
+    if (batch_.pass_host[j] != 0 && hit(core, ev[j], true)) ++pending_hits;
+  }
+  if (pending_hits <= options_.host_hits_max) {
+    host_mode_ = true;
+    return;
+  }
+  sync_snapshot(core);  // uploads the new records
+  scratch_list_.clear();
+  for (std::size_t j = i; j < end; ++j) {
+    if (batch_.pass_host[j] != 0 && hit(core, ev[j], false)) scratch_list_.push_back(static_cast<std::uint32_t>(j));
+  }
+  delta_list_.swap(scratch_list_);
+  delta_lines_ = static_cast<int>(lines_on_device_);
+  delta_clusters_ = static_cast<int>(clusters_on_device_);
+  const MatchRange range{main_lines_, delta_lines_, main_clusters_, delta_clusters_, false};
+  match_.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta);
+  delta_cursor_ = 0;
+  line_pending_ = line_boxes_.size();
+  cluster_pending_ = cluster_boxes_.size();
+  ++counters_.delta_launches;
+}
+
+MatchVerdict OpenClBackend::verdict(const TrackerCore& core, const Event& e, std::size_t k, std::size_t i) {
+  VerdictBuilder vb(core.lines(), core.clusters(), e, params_.line_add_distance_px, params_.cluster_add_distance_px,
+                    cluster_list_);
+  // The delta result of this event, if it was listed (events not listed
+  // cannot hit any object the delta covers).
+  while (delta_cursor_ < delta_list_.size() && delta_list_[delta_cursor_] < i) ++delta_cursor_;
+  const PlMatchOut* delta =
+      delta_cursor_ < delta_list_.size() && delta_list_[delta_cursor_] == i ? &delta_out_[delta_cursor_] : nullptr;
+  const double ex = e.x, ey = e.y;
+  vb.kernel_lines(main_out_[k], 0, main_lines_);
+  if (delta) vb.kernel_lines(*delta, main_lines_, delta_lines_);
+  for (std::size_t q = line_pending_; q < line_boxes_.size(); ++q) {
+    if (line_boxes_[q].box.contains(ex, ey)) vb.host_line(line_boxes_[q].index);
+  }
+  if (!vb.lines_decided()) {
+    vb.kernel_clusters(main_out_[k], 0, main_clusters_);
+    if (delta) vb.kernel_clusters(*delta, main_clusters_, delta_clusters_);
+    for (std::size_t q = cluster_pending_; q < cluster_boxes_.size(); ++q) {
+      if (cluster_boxes_[q].box.contains(ex, ey)) vb.host_cluster(cluster_boxes_[q].index);
+    }
+  }
+  if (vb.confirmed()) ++counters_.host_confirmations;
+  if (vb.overflowed()) ++counters_.list_overflows;
+  if (vb.tested_new()) ++counters_.host_tests_new_objects;
+  counters_.host_confirmation_tests += vb.confirm_tests();
+  counters_.host_new_object_tests += vb.new_tests();
+  return vb.verdict();
+}
+
+OpenClTiming OpenClBackend::timing() const {
+  OpenClTiming t;
+  t.filter_kernel_s = prof_.seconds(Stage::Filter);
+  t.match_kernel_s = prof_.seconds(Stage::Match) + prof_.seconds(Stage::Delta);
+  t.delta_kernel_s = prof_.seconds(Stage::Delta);
+  t.transfer_s = prof_.seconds(Stage::Transfer);
+  t.host_commit_s = host_commit_s_;
+  t.host_snapshot_s = host_snapshot_s_;
+  return t;
+}
+
+std::string OpenClBackend::summary_members() const {
+  const OpenClCounters& c = counters_;
+  const OpenClTiming t = timing();
+  io::JsonObject j;
+  j.add("opencl_device", runtime_->device_name())
+      .add("opencl_device_index", runtime_->device_index())
+      .add("kernel_sources", runtime_->sources_origin())
+      .add("kernel_cache", runtime_->cache_status())
+      .add("host_confirmations", c.host_confirmations)
+      .add("host_confirmation_tests", c.host_confirmation_tests)
+      .add("kernel_list_overflows", c.list_overflows)
+      .add("host_tests_new_objects", c.host_tests_new_objects)
+      .add("host_new_object_tests", c.host_new_object_tests)
+      .add("filter_batches", c.filter_batches)
+      .add("match_launches", c.match_launches)
+      .add("delta_launches", c.delta_launches)
+      .add("snapshot_epochs", c.snapshot_epochs)
+      .add("records_uploaded", static_cast<std::uint64_t>(match_.records_uploaded()))
+      .add("time_build_s", runtime_->build_seconds())
+      .add("time_filter_kernel_s", t.filter_kernel_s)
+      .add("time_match_kernel_s", t.match_kernel_s)
+      .add("time_delta_kernel_s", t.delta_kernel_s)
+      .add("time_transfer_s", t.transfer_s)
+      .add("time_host_commit_s", t.host_commit_s)
+      .add("time_host_snapshot_s", t.host_snapshot_s);
+  const std::string s = j.str();
+  return s.substr(1, s.size() - 2);
+}
+
+}  // namespace pltrack::opencl
