@@ -16,6 +16,8 @@ std::vector<TrackSample> read_tracks_csv(const std::string& path) {
   CsvTable csv(path);
   const std::size_t ct = csv.column("t_us"), ci = csv.column("id"), cx = csv.column("x"), cy = csv.column("y"),
                     ca = csv.column("theta_rad");
+  const bool has_state = csv.has_column("state");
+  const std::size_t cs = has_state ? csv.column("state") : 0;
   std::vector<TrackSample> out;
   while (csv.next()) {
     TrackSample s;
@@ -24,6 +26,7 @@ std::vector<TrackSample> read_tracks_csv(const std::string& path) {
     s.x = csv.number(cx);
     s.y = csv.number(cy);
     s.theta = csv.number(ca);
+    s.hibernated = has_state && csv.text(cs) == "HIBERNATED";
     if (!out.empty() && s.t < out.back().t) {
       throw io::InputError(path + ":" + std::to_string(csv.line_number()) + ": t_us goes backwards");
     }
@@ -243,8 +246,11 @@ Quality evaluate(std::vector<TrackSample> tracks, const std::vector<TruthRow>& t
     for (std::size_t a = 0; a < n_tracks; ++a) {
       ++ids[tracks[first + a].id].evaluated;
       ++q.evaluated_rows;
+      const bool hib = tracks[first + a].hibernated;
+      q.hibernated_rows += hib ? 1 : 0;
       if (!track_taken[a]) {
         ++q.spurious_rows;
+        q.spurious_hibernated_rows += hib ? 1 : 0;
         if (in_gate[a]) ++q.duplicate_rows;
       }
     }
@@ -348,7 +354,9 @@ std::string Quality::json(const EvalOptions& o) const {
       .add("matched_rows", matched_rows)
       .add("spurious_rows", spurious_rows)
       .add("duplicate_rows", duplicate_rows)
-      .add("off_grid_rows", off_grid_rows);
+      .add("off_grid_rows", off_grid_rows)
+      .add("hibernated_rows", hibernated_rows)
+      .add("spurious_hibernated_rows", spurious_hibernated_rows);
   std::string arr = "[";
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const LineQuality& l = lines[i];

@@ -18,6 +18,7 @@ struct TrackSample {
   std::int64_t id = -1;  // rows with id < 0 (INITIALIZING lines) are ignored
   double x = 0, y = 0;   // midpoint
   double theta = 0;      // direction angle, rad
+  bool hibernated = false;  // state HIBERNATED (when the CSV has a state column)
 };
 
 // Reads a tracks CSV (columns t_us, id, x, y, theta_rad by name; others ignored).
@@ -55,6 +56,8 @@ struct Quality {
   std::uint64_t spurious_rows = 0;      // evaluated rows matched to no true line
   std::uint64_t duplicate_rows = 0;     // spurious rows within the gates of a true line taken by another track
   std::uint64_t off_grid_rows = 0;      // rows not on the grid or outside the truth's time range
+  std::uint64_t hibernated_rows = 0;    // evaluated rows of HIBERNATED lines
+  std::uint64_t spurious_hibernated_rows = 0;  // ... that matched no true line
   std::uint64_t ids = 0;
   double mean_lifetime_s = 0, median_lifetime_s = 0, max_lifetime_s = 0;
   std::uint64_t true_ids = 0;           // IDs matched on at least half of their evaluated rows

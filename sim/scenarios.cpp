@@ -210,7 +210,7 @@ Scenario build_rope(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
 void declare_parallel(SimParams& p) {
   declare_common(p, 20);
   declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
-  p.declare("cross_speed_px_s", 5, "image speed across the lines (the flight is almost parallel to them), px/s");
+  p.declare("cross_speed_px_s", 4, "image speed across the lines (the flight is almost parallel to them), px/s");
   p.declare("roll_deg", 1, "camera roll wobble amplitude, deg");
   p.declare("roll_period_s", 7, "camera roll wobble period, s");
 }
@@ -279,8 +279,8 @@ Scenario build_texture(const SimParams& p, SensorSize sensor, std::uint64_t seed
 void declare_dense(SimParams& p) {
   declare_common(p, 5);
   p.declare("lines", 64, "number of line segments");
-  p.declare("length_min_px", 40, "shortest segment, px");
-  p.declare("length_max_px", 120, "longest segment, px");
+  p.declare("length_min_px", 80, "shortest segment, px (the tracker initialises lines of 70 px and more)");
+  p.declare("length_max_px", 160, "longest segment, px");
   p.declare("width_min_px", 1.5, "thinnest segment, px");
   p.declare("width_max_px", 3.0, "widest segment, px");
   p.declare("contrast", 0.5, "fraction of the sky's light a segment blocks");
@@ -332,7 +332,7 @@ const std::vector<Entry>& entries() {
        build_parallel},
       {{"texture-clutter", "2 lines over moving textured ground with twigs: the spurious-line case"}, declare_texture,
        build_texture},
-      {{"dense-64", "64 line segments, random angles, wandering camera: throughput and scaling"}, declare_dense,
+      {{"dense-64", "64 line segments (80-160 px), random angles, wandering camera: throughput and scaling"}, declare_dense,
        build_dense},
   };
   return e;

@@ -6,7 +6,7 @@
 //   rope-yaw          one rope, fast yaw oscillation (10 s)
 //   parallel-pass     flight almost parallel to the lines: few events (20 s)
 //   texture-clutter   2 lines over moving textured ground: spurious lines (10 s)
-//   dense-64          64 line segments, for throughput and scaling (5 s)
+//   dense-64          64 line segments (80-160 px), for throughput and scaling (5 s)
 #pragma once
 
 #include <cstdint>
