@@ -3,6 +3,40 @@
 #include <stdexcept>
 
 namespace pltrack::opencl {
+namespace {
+
+// CSR of the objects per cell, in index order (so every cell lists ascending indices).
+void fill_csr(const std::vector<CellRange>& cells, int gw, std::size_t n_cells, std::vector<std::uint32_t>& start,
+              std::vector<std::int32_t>& items) {
+  start.assign(n_cells + 1, 0);
+  for (const CellRange& r : cells) {
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) ++start[static_cast<std::size_t>(cy * gw + cx) + 1];
+    }
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
+  items.assign(start[n_cells], 0);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t j = 0; j < cells.size(); ++j) {
+    const CellRange& r = cells[j];
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        items[fill[static_cast<std::size_t>(cy * gw + cx)]++] = static_cast<std::int32_t>(j);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void build_grid(const std::vector<CellRange>& line_cells, const std::vector<CellRange>& cluster_cells, SensorSize sensor,
+                ObjectGrid& grid) {
+  grid.width = (sensor.width + PL_GRID_CELL - 1) / PL_GRID_CELL;
+  grid.height = (sensor.height + PL_GRID_CELL - 1) / PL_GRID_CELL;
+  const std::size_t n_cells = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+  fill_csr(line_cells, grid.width, n_cells, grid.line_start, grid.line_items);
+  fill_csr(cluster_cells, grid.width, n_cells, grid.cluster_start, grid.cluster_items);
+}
 
 MatchStage::MatchStage(const Runtime& rt, const cl::CommandQueue& queue)
     : context_(rt.context()), queue_(queue), match_(rt.program(), "pl_match", rt.device()) {

@@ -21,6 +21,10 @@ struct ObjectGrid {
   std::vector<std::int32_t> line_items, cluster_items;
 };
 
+// The grid of objects whose cell ranges are given, in index order.
+void build_grid(const std::vector<CellRange>& line_cells, const std::vector<CellRange>& cluster_cells, SensorSize sensor,
+                ObjectGrid& grid);
+
 // Which objects a launch tests.
 struct MatchRange {
   int l_lo = 0, l_hi = 0, c_lo = 0, c_hi = 0;

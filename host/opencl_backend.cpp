@@ -84,37 +84,9 @@ void OpenClBackend::sync_snapshot(const TrackerCore& core) {
   clusters_on_device_ = cluster_recs_.size();
 }
 
-namespace {
-
-// CSR of the objects per cell, in index order (so every cell lists ascending indices).
-void fill_csr(const std::vector<CellRange>& cells, int gw, std::size_t n_cells, std::vector<std::uint32_t>& start,
-              std::vector<std::int32_t>& items) {
-  start.assign(n_cells + 1, 0);
-  for (const CellRange& r : cells) {
-    for (int cy = r.y0; cy <= r.y1; ++cy) {
-      for (int cx = r.x0; cx <= r.x1; ++cx) ++start[static_cast<std::size_t>(cy * gw + cx) + 1];
-    }
-  }
-  for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
-  items.assign(start[n_cells], 0);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t j = 0; j < cells.size(); ++j) {
-    const CellRange& r = cells[j];
-    for (int cy = r.y0; cy <= r.y1; ++cy) {
-      for (int cx = r.x0; cx <= r.x1; ++cx) items[fill[static_cast<std::size_t>(cy * gw + cx)]++] = static_cast<std::int32_t>(j);
-    }
-  }
-}
-
-}  // namespace
-
 void OpenClBackend::rebuild_grid() {
   const auto start = Clock::now();
-  grid_.width = (sensor_.width + PL_GRID_CELL - 1) / PL_GRID_CELL;
-  grid_.height = (sensor_.height + PL_GRID_CELL - 1) / PL_GRID_CELL;
-  const std::size_t n_cells = static_cast<std::size_t>(grid_.width) * static_cast<std::size_t>(grid_.height);
-  fill_csr(line_cells_, grid_.width, n_cells, grid_.line_start, grid_.line_items);
-  fill_csr(cluster_cells_, grid_.width, n_cells, grid_.cluster_start, grid_.cluster_items);
+  build_grid(line_cells_, cluster_cells_, sensor_, grid_);
   host_snapshot_s_ += seconds_since(start);
   match_.upload_grid(grid_, prof_);
   grid_dirty_ = false;

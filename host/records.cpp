@@ -184,25 +184,32 @@ CellRange box_cells(const Box& b, SensorSize sensor) {
   return r;
 }
 
-int classify_host(const PlObjGeom& g, int ex, int ey, Micros t_rel) {
-  if ((g.flags & PL_OBJ_TESTABLE) == 0) return PL_NO;
-  if ((g.flags & PL_OBJ_HOST) != 0) return PL_BORDER;
+FloatTerms float_terms(const PlObjGeom& g, int ex, int ey, Micros t_rel) {
+  FloatTerms f;
   const float tf = static_cast<float>(t_rel);
   const float mx = g.px + tf * g.vx;
   const float my = g.py + tf * g.vy;
   const float rx = static_cast<float>(ex - g.ox) - mx;
   const float ry = static_cast<float>(ey - g.oy) - my;
-  const float b2 = rx * rx + ry * ry;
-  const float mb = PL_MARGIN_CB * b2 + g.kb1 * (std::fabs(rx) + std::fabs(ry)) + g.kb0;
-  const float db = b2 - g.thr_b2;
-  if (db > mb) return PL_NO;
+  f.b2 = rx * rx + ry * ry;
+  f.mb = PL_MARGIN_CB * f.b2 + g.kb1 * (std::fabs(rx) + std::fabs(ry)) + g.kb0;
+  f.db = f.b2 - g.thr_b2;
   const float tx = g.ux * rx;
   const float ty = g.uy * ry;
-  const float a = std::fabs(tx + ty);
-  const float ma = PL_MARGIN_CA * (std::fabs(tx) + std::fabs(ty)) + g.ka;
-  const float da = a - g.thr_a;
-  if (da > ma) return PL_NO;
-  if (-da > ma && -db > mb) return PL_YES;
+  f.a = std::fabs(tx + ty);
+  f.ma = PL_MARGIN_CA * (std::fabs(tx) + std::fabs(ty)) + g.ka;
+  f.da = f.a - g.thr_a;
+  return f;
+}
+
+// Same operations, same order as pl_classify in kernels/match.cl.
+int classify_host(const PlObjGeom& g, int ex, int ey, Micros t_rel) {
+  if ((g.flags & PL_OBJ_TESTABLE) == 0) return PL_NO;
+  if ((g.flags & PL_OBJ_HOST) != 0) return PL_BORDER;
+  const FloatTerms f = float_terms(g, ex, ey, t_rel);
+  if (f.db > f.mb) return PL_NO;
+  if (f.da > f.ma) return PL_NO;
+  if (-f.da > f.ma && -f.db > f.mb) return PL_YES;
   return PL_BORDER;
 }
 

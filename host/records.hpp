@@ -48,6 +48,15 @@ struct CellRange {
 };
 CellRange box_cells(const Box& b, SensorSize sensor);
 
+// The float quantities of the kernel's test (for a testable, non-host
+// record): a and b2 as computed, their margins, and the signed differences
+// to the thresholds.
+struct FloatTerms {
+  float a, ma, da;
+  float b2, mb, db;
+};
+FloatTerms float_terms(const PlObjGeom& g, int ex, int ey, Micros t_rel);
+
 // The kernel's classification (PL_NO / PL_YES / PL_BORDER), operation for
 // operation as in kernels/match.cl, on the host: for tests and the docs'
 // claims. t_rel = t - anchor.
