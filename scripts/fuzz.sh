@@ -50,26 +50,35 @@ $CXX -std=c++20 -O1 -I. fuzz/make_seeds.cpp $LIBS -o "$B/make_seeds"
 rm -rf "$B/seeds"
 "$B/make_seeds" "$B/seeds"
 
+# One target per core at a time (FUZZ_JOBS overrides).
+JOBS="${FUZZ_JOBS:-$(nproc)}"
+run_target() {
+  local t=$1 dict=() rc=0
+  mkdir -p "$B/corpus/$t"
+  [ -n "${DICT[$t]:-}" ] && dict=(-dict="${DICT[$t]}")
+  "$B/fuzz_$t" "$B/corpus/$t" "$B/seeds/$t" "${dict[@]}" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+    -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$B/crashes/$t-" >"$B/fuzz_$t.log" 2>&1 || rc=$?
+  echo "$rc" >"$B/fuzz_$t.rc"
+}
+for t in "${TARGETS[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 1; done
+  run_target "$t" &
+done
+wait
+
 failed=0
 summary=""
 for t in "${TARGETS[@]}"; do
-  mkdir -p "$B/corpus/$t"
-  dict=()
-  [ -n "${DICT[$t]:-}" ] && dict=(-dict="${DICT[$t]}")
   log="$B/fuzz_$t.log"
-  set +e
-  "$B/fuzz_$t" "$B/corpus/$t" "$B/seeds/$t" "${dict[@]}" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
-    -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$B/crashes/$t-" >"$log" 2>&1
-  rc=$?
-  set -e
+  rc=$(cat "$B/fuzz_$t.rc" 2>/dev/null || echo 99)
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
-  if [ $rc -ne 0 ]; then
+  if [ "$rc" -ne 0 ]; then
     failed=1
-    summary+=$(printf '%-7s CRASH (rc %d) after %s runs: see %s and %s\n' "$t" "$rc" "$runs" "$log" "$B/crashes/")$'\n'
+    summary+=$(printf '%-7s CRASH (rc %d) after %s runs: see %s and %s' "$t" "$rc" "$runs" "$log" "$B/crashes/")$'\n'
     grep -E "ERROR|SUMMARY|contract|Test unit written" "$log" | head -5 >&2 || true
   else
-    summary+=$(printf '%-7s ok: %s runs in %ss, coverage %s edges, corpus %s files\n' "$t" "$runs" "$SECONDS_PER_TARGET" "$cov" \
+    summary+=$(printf '%-7s ok: %s runs in %ss, coverage %s edges, corpus %s files' "$t" "$runs" "$SECONDS_PER_TARGET" "$cov" \
       "$(ls "$B/corpus/$t" | wc -l)")$'\n'
   fi
 done
