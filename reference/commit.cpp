@@ -26,7 +26,7 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   params_.validate();
   const double deg = std::numbers::pi / 180.0;
   cos_cluster_merge_ = std::cos(params.cluster_merge_angle_deg * deg);
-  cos_line_merge_ = std::cos(params.line_merge_angle_deg * deg);
+  merge_rule_ = {std::cos(params.line_merge_angle_deg * deg), params.line_merge_distance_px, params.line_merge_gap_px};
   trim_max_empty_ = static_cast<int>(std::floor(params.trim_gap_px / params.bin_px));
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
@@ -99,18 +99,25 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
   fresh.last_event_t = t;
   if (!fit.degenerate) {
     // An existing line that the new one would merge with takes its events now.
-    const LineShape b = line_shape(fresh, t);
+    LineShape b = line_shape(fresh, t);
+    bool b_measured = false;
     for (Line& a : lines_) {
       if (a.fit.degenerate) continue;
-      if (lines_should_merge(line_shape(a, t), b, cos_line_merge_, params_.line_merge_distance_px,
-                             params_.line_merge_gap_px)) {
-        a.events.merge_from(c.events);
-        a.last_event_t = t;
-        a.dirty = true;
-        c.events = EventSet();
-        ++counts_.promotions_merged;
-        return;
+      LineShape sa = line_shape(a, t);
+      if (!lines_aligned(sa, b, merge_rule_)) continue;
+      if (!lines_overlap(sa, b)) {
+        // Extents only for the few aligned candidates: they cost a pass over the events.
+        if (!b_measured) measure_extent(b, c.events);
+        b_measured = true;
+        measure_extent(sa, a.events);
+        if (!lines_end_to_end(sa, b, merge_rule_)) continue;
       }
+      a.events.merge_from(c.events);
+      a.last_event_t = t;
+      a.dirty = true;
+      c.events = EventSet();
+      ++counts_.promotions_merged;
+      return;
     }
   }
   fresh.key = next_line_key_++;

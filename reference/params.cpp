@@ -44,7 +44,7 @@ const std::vector<Entry>& entries() {
       {"init_max_empty_bins", &Params::init_max_empty_bins, "empty bins a connected run may bridge during initialization"},
       {"line_merge_angle_deg", &Params::line_merge_angle_deg, "lines merge below this angle ..."},
       {"line_merge_distance_px", &Params::line_merge_distance_px, "... and this distance of B's midpoint to A's line"},
-      {"line_merge_gap_px", &Params::line_merge_gap_px, "... and a gap between the two lines' ends below this (spec: 0)"},
+      {"line_merge_gap_px", &Params::line_merge_gap_px, "... overlapping, or their events end to end with a gap up to this (spec: overlap only)"},
       {"hibernation", &Params::hibernation, "enable hibernation (false: the Everding-style baseline)"},
       {"hibernation_density", &Params::hibernation_density, "events per px within the window below which a line hibernates"},
       {"hibernation_window_us", &Params::hibernation_window_us, "age window of the hibernation density"},

@@ -45,7 +45,7 @@ struct Params {
   // §8 merging
   double line_merge_angle_deg = 8.0;
   double line_merge_distance_px = 3.5;
-  double line_merge_gap_px = 10.0;  // project decision: collinear pieces this far apart merge (spec: 0)
+  double line_merge_gap_px = 10.0;  // project decision: collinear pieces whose events are this close merge (spec: overlap only)
   // §7 / §8 hibernation
   bool hibernation = true;
   double hibernation_density = 0.08;  // events per px

@@ -158,21 +158,24 @@ void TrackerCore::check_lines(Micros now) {
 }
 
 void TrackerCore::merge_lines(Micros now) {
-  // Geometry is frozen for the whole step: shapes are computed once. Because
+  // Geometry is frozen for the whole step: shapes (with the extents of the
+  // events) are computed once. Because
   // a survivor keeps A's shape and a pair's test reads only shapes, a pair
   // that did not merge never merges later in the step, so one ordered pass
   // over the pairs equals "apply the first merging pair, search again from
   // the start".
   std::vector<LineShape> shapes;
   shapes.reserve(lines_.size());
-  for (const Line& l : lines_) shapes.push_back(line_shape(l, now));
+  for (const Line& l : lines_) {
+    shapes.push_back(line_shape(l, now));
+    measure_extent(shapes.back(), l.events);
+  }
   std::vector<bool> gone(lines_.size(), false);
   bool any = false;
   for (std::size_t a = 0; a < lines_.size(); ++a) {
     if (gone[a]) continue;
     for (std::size_t b = a + 1; b < lines_.size(); ++b) {
-      if (gone[b] || !lines_should_merge(shapes[a], shapes[b], cos_line_merge_, params_.line_merge_distance_px,
-                             params_.line_merge_gap_px)) continue;
+      if (gone[b] || !lines_should_merge(shapes[a], shapes[b], merge_rule_)) continue;
       Line& A = lines_[a];
       Line& B = lines_[b];
       A.events.merge_from(B.events);

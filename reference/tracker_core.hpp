@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reference/chain.hpp"
+#include "reference/line_merge.hpp"
 #include "reference/events.hpp"
 #include "reference/objects.hpp"
 #include "reference/params.hpp"
@@ -111,7 +112,7 @@ class TrackerCore {
   TrackerObserver* observer_;
   ChainParams chain_params_;
   double cos_cluster_merge_;
-  double cos_line_merge_;
+  MergeRule merge_rule_;
   int trim_max_empty_;
 
   std::vector<Line> lines_;

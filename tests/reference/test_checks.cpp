@@ -184,6 +184,25 @@ TEST_F(Merging, MergesCollinearPiecesAcrossASmallGap) {
   EXPECT_EQ(lines().size(), 2u);
 }
 
+TEST_F(Merging, DoesNotMergePiecesWhoseEventsAreTwelvePixelsApart) {
+  add_line(still_segment(100, 150, 160, 150, 10000), LineState::Active, 0, 0);
+  add_line(still_segment(172, 150, 232, 150, 10000), LineState::Active, 0, 1);
+  core->advance_to(20000);
+  EXPECT_EQ(lines().size(), 2u);
+}
+
+TEST_F(Merging, APromotionEndToEndWithALineGivesItItsEvents) {
+  add_line(still_segment(100, 150, 160, 150, 0), LineState::Active, 0, 0);
+  // A 35-event cluster whose first pixel is 8 px after the line's last one
+  // (the line's events end at x = 160; its reach ends at 170.75).
+  add_cluster(still_segment(168, 150, 202, 150, 0));
+  EXPECT_EQ(probe(203, 150, 21000), Label::Cluster);
+  EXPECT_EQ(lines().size(), 1u) << "the promoted cluster went into the line";
+  EXPECT_EQ(core->counts().promotions_merged, 1u);
+  EXPECT_EQ(lines()[0].events.size(), 61u + 36u);
+  EXPECT_EQ(lines()[0].last_event_t, 21000);
+}
+
 TEST_F(Merging, IdsAreGivenAfterMergingSoNoneIsLost) {
   // Two overlapping initializing lines that both become ACTIVE at the same check.
   add_line(still_segment(100, 150, 180, 150, 80000), LineState::Initializing, 0);
