@@ -43,7 +43,9 @@ void OpenClBackend::prepare(const EventBatch& events) {
 
 void OpenClBackend::wait_filter() {
   if (pass_ready_) return;
+  const auto start = Clock::now();
   batch_.pass_ready.wait();
+  host_wait_s_ += seconds_since(start);
   pass_ready_ = true;
 }
 
@@ -110,7 +112,9 @@ void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t
     main_lines_ = static_cast<int>(lines_on_device_);
     main_clusters_ = static_cast<int>(clusters_on_device_);
     const MatchRange range{0, main_lines_, 0, main_clusters_, options_.use_grid};
+    const auto wait = Clock::now();
     match_.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_);
+    host_wait_s_ += seconds_since(wait);
     ++counters_.match_launches;
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL match"));
@@ -202,7 +206,9 @@ void OpenClBackend::resolve_new_objects(const TrackerCore& core, const EventBatc
   delta_lines_ = static_cast<int>(lines_on_device_);
   delta_clusters_ = static_cast<int>(clusters_on_device_);
   const MatchRange range{main_lines_, delta_lines_, main_clusters_, delta_clusters_, false};
+  const auto wait = Clock::now();
   match_.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta);
+  host_wait_s_ += seconds_since(wait);
   delta_cursor_ = 0;
   line_pending_ = line_boxes_.size();
   cluster_pending_ = cluster_boxes_.size();
@@ -246,6 +252,7 @@ OpenClTiming OpenClBackend::timing() const {
   t.transfer_s = prof_.seconds(Stage::Transfer);
   t.host_commit_s = host_commit_s_;
   t.host_snapshot_s = host_snapshot_s_;
+  t.host_wait_s = host_wait_s_;
   return t;
 }
 
@@ -273,7 +280,8 @@ std::string OpenClBackend::summary_members() const {
       .add("time_delta_kernel_s", t.delta_kernel_s)
       .add("time_transfer_s", t.transfer_s)
       .add("time_host_commit_s", t.host_commit_s)
-      .add("time_host_snapshot_s", t.host_snapshot_s);
+      .add("time_host_snapshot_s", t.host_snapshot_s)
+      .add("time_host_wait_s", t.host_wait_s);
   const std::string s = j.str();
   return s.substr(1, s.size() - 2);
 }

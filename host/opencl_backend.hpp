@@ -44,7 +44,8 @@ struct OpenClTiming {
   double delta_kernel_s = 0;   // of which delta launches (objects created inside a microbatch)
   double transfer_s = 0;       // device time of uploads and read-backs
   double host_commit_s = 0;    // host time applying verdicts (steady_clock), delta launches excluded
-  double host_snapshot_s = 0;  // host time building float records
+  double host_snapshot_s = 0;  // host time building float records and the grid
+  double host_wait_s = 0;      // host time blocked on the device (filter results, match launches + read-back)
 };
 
 class OpenClBackend final : public Backend {
@@ -115,7 +116,7 @@ class OpenClBackend final : public Backend {
   std::vector<int> cluster_list_;
 
   OpenClCounters counters_;
-  double host_commit_s_ = 0, host_snapshot_s_ = 0;
+  double host_commit_s_ = 0, host_snapshot_s_ = 0, host_wait_s_ = 0;
 };
 
 }  // namespace pltrack::opencl
