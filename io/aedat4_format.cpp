@@ -227,7 +227,6 @@ class Aedat4Reader final : public EventReader {
   }
 
   void decode_packet(std::uint64_t at) {
-    const std::vector<std::uint8_t>* plain = &raw_;
     if (compression_ != Compression::None) {
       const Codec codec = compression_ == Compression::Lz4 || compression_ == Compression::Lz4High ? Codec::Lz4 : Codec::Zstd;
       if (auto err = decompressor_.decompress(codec, raw_.data(), raw_.size(), packet_, kAedat4MaxPacketBytes)) {
@@ -236,7 +235,7 @@ class Aedat4Reader final : public EventReader {
     } else {
       packet_.swap(raw_);
     }
-    plain = &packet_;
+    const std::vector<std::uint8_t>* plain = &packet_;
     auto bad = [&](const std::string& what) {
       validator_.fail(byte_at(at), "event packet: " + what);
     };
