@@ -66,6 +66,7 @@ struct Context {
 void run_track(benchmark::State& state, const Context& ctx, const Input& in, const std::string& backend,
                std::size_t batch) {
   const Params params;
+  (void)ctx;  // holds the OpenCL runtime where it is built in
   const std::vector<EventBatch> parts = split(in.rec.events, batch);
   double filter = 0, match = 0, delta = 0, transfer = 0, commit = 0, wait = 0;
   std::uint64_t ids = 0, confirmations = 0, new_objects = 0, delta_launches = 0;
