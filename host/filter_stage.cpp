@@ -78,6 +78,12 @@ void FilterStage::scan(Profiler& prof) {
 void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& prof) {
   const std::size_t n = events.size();
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("OpenCL filter: batch too large");
+  // The kernels mark surface cells with 2^62 (filter.cl): times must stay
+  // below 2^60 us in magnitude (36,000 years). Times are non-decreasing.
+  constexpr Micros kLimit = Micros{1} << 60;
+  if (n > 0 && (events.t.front() <= -kLimit || events.t.back() >= kLimit)) {
+    throw std::invalid_argument("OpenCL filter: event times beyond +-2^60 us");
+  }
   b.n = n;
   b.t.ensure(context_, n * sizeof(cl_long));
   b.x.ensure(context_, n * sizeof(cl_ushort));
@@ -100,7 +106,7 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
 
   fill_u32_.set_args(cnt_, static_cast<cl_uint>(keys_), cl_uint{0});
   launch(queue_, fill_u32_, keys_, Stage::Filter, prof);
-  histogram_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, cnt_, pos_.get());
+  histogram_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, cnt_, pos_.get(), sae_);
   launch(queue_, histogram_, n, Stage::Filter, prof);
   scan(prof);
   scatter_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, off_, pos_.get(), slot_.get());

@@ -8,17 +8,24 @@
  * event i is the time of the last event j < i of the batch at (p, q), or the
  * batch-start SAE when there is none. The kernels find j from a per-cell
  * list of batch indices, in ascending order:
- *   pl_histogram        count events per cell (key = p*plane + y*width + x)
+ *   pl_histogram        count events per cell (key = p*plane + y*width + x);
+ *                       the first one marks the cell's SAE (+ PL_SAE_MARK)
  *   pl_scan_*           exclusive prefix sum of the counts -> segment offsets
  *   pl_scatter          each event writes its index into its cell's segment
  *   pl_sort_segments    one work-item per non-empty cell sorts its segment,
  *                       so the result does not depend on atomic ordering
  *   pl_filter_verdict   refractory + neighbourhood verdict per event
  *   pl_sae_update       the last event of each cell writes the SAE
+ * The mark lets the verdict kernel see with one load whether a cell has
+ * events in this batch (times are below 2^60 in magnitude, the host checks,
+ * so a marked value, >= 2^61, is never a time); the update kernel clears it.
  * shared_types.h is prepended by the host. No work-group size is assumed:
  * every kernel is one work-item per element with a bounds check.
  */
 #pragma OPENCL FP_CONTRACT OFF
+
+#define PL_SAE_MARK ((long)1 << 62)
+#define PL_SAE_MARKED ((long)1 << 61)
 
 inline uint pl_key(uint p, uint x, uint y, uint width, uint plane) { return p * plane + y * width + x; }
 
@@ -34,11 +41,13 @@ __kernel void pl_fill_i64(__global long* a, const uint n, const long value) {
 
 __kernel void pl_histogram(__global const ushort* ex, __global const ushort* ey, __global const uchar* ep,
                            const uint n, const uint width, const uint plane, __global uint* cnt,
-                           __global uint* pos) {
+                           __global uint* pos, __global long* sae) {
   const uint i = (uint)get_global_id(0);
   if (i >= n) return;
   const uint key = pl_key(ep[i], ex[i], ey[i], width, plane);
-  pos[i] = atomic_inc(&cnt[key]);
+  const uint k = atomic_inc(&cnt[key]);
+  pos[i] = k;
+  if (k == 0) sae[key] += PL_SAE_MARK; /* exactly one work-item per cell */
 }
 
 /* Multi-level exclusive scan: each work-item owns PL_SCAN_CHUNK elements. */
@@ -135,21 +144,21 @@ __kernel void pl_sort_segments(__global const ushort* ex, __global const ushort*
 }
 
 /* The time in cell `key` just before event i: the last earlier event of the
- * batch there, else the batch-start surface. */
+ * batch there, else the batch-start surface (unmarked). */
 inline long pl_last_before(__global const long* t, __global const uint* off, __global const uint* cnt,
                            __global const uint* slot, __global const long* sae, const uint key, const uint i) {
+  const long v = sae[key];
+  if (v < PL_SAE_MARKED) return v; /* no event of this batch in the cell */
   const uint len = cnt[key];
-  if (len != 0) {
-    const uint base = off[key];
-    uint lo = 0, hi = len; /* number of entries < i */
-    while (lo < hi) {
-      const uint mid = (lo + hi) / 2;
-      if (slot[base + mid] < i) lo = mid + 1;
-      else hi = mid;
-    }
-    if (lo != 0) return t[slot[base + lo - 1]];
+  const uint base = off[key];
+  uint lo = 0, hi = len; /* number of entries < i */
+  while (lo < hi) {
+    const uint mid = (lo + hi) / 2;
+    if (slot[base + mid] < i) lo = mid + 1;
+    else hi = mid;
   }
-  return sae[key];
+  if (lo != 0) return t[slot[base + lo - 1]];
+  return v - PL_SAE_MARK;
 }
 
 __kernel void pl_filter_verdict(__global const long* t, __global const ushort* ex, __global const ushort* ey,
@@ -181,7 +190,8 @@ __kernel void pl_filter_verdict(__global const long* t, __global const ushort* e
   pass[i] = ok;
 }
 
-/* After the verdicts: the last event of each cell writes its time. */
+/* After the verdicts: the last event of each cell writes its time (which
+ * also clears the cell's mark). */
 __kernel void pl_sae_update(__global const long* t, __global const ushort* ex, __global const ushort* ey,
                             __global const uchar* ep, const uint n, const uint width, const uint plane,
                             __global const uint* off, __global const uint* cnt, __global const uint* slot,
