@@ -17,7 +17,11 @@ while [ $# -gt 0 ]; do
     *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR]" >&2; exit 2 ;;
   esac
 done
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLTRACK_BUILD_TESTS=OFF >/dev/null
+if [ -f "$build/CMakeCache.txt" ]; then
+  cmake -S . -B "$build" >/dev/null  # an existing build keeps its options
+else
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLTRACK_BUILD_TESTS=OFF >/dev/null
+fi
 cmake --build "$build" -j "$(nproc)" --target pltrack bench_backends >/dev/null
 if [ -z "$long" ]; then
   long="$build/powerline-flight-20s.bin"
