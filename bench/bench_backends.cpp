@@ -7,8 +7,8 @@
 // blocked on the device (steady_clock). At the end a table of the medians,
 // with the opencl / reference ratio.
 //
-//   bench_backends [--long FILE] [google-benchmark flags]
-//   $PLTRACK_BENCH_LONG: the long stream (else powerline-flight, 10 s, is simulated)
+//   bench_backends [--long FILE]... [google-benchmark flags]
+//   $PLTRACK_BENCH_LONG: a long stream (without any, powerline-flight, 10 s, is simulated)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -155,12 +155,12 @@ std::string cpu_model() {
 
 int main(int argc, char** argv) {
   using namespace pltrack;
-  std::string long_path;
-  if (const char* env = std::getenv("PLTRACK_BENCH_LONG"); env && *env) long_path = env;
+  std::vector<std::string> long_paths;
+  if (const char* env = std::getenv("PLTRACK_BENCH_LONG"); env && *env) long_paths.push_back(env);
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::string(argv[i]) == "--long" && i + 1 < argc) {
-      long_path = argv[++i];
+      long_paths.push_back(argv[++i]);
       continue;
     }
     args.push_back(argv[i]);
@@ -174,22 +174,26 @@ int main(int argc, char** argv) {
     if (a.rec.ok) ctx.inputs.push_back(std::move(a));
     else std::fprintf(stderr, "davis346_apriltag.txt not found (set PLTRACK_DATA_DIR): skipped\n");
   }
-  std::string long_name = "long";
-  if (long_path.empty()) {
-    long_path = (std::filesystem::temp_directory_path() / "pltrack-bench-powerline-flight-10s.bin").string();
-    if (!std::filesystem::exists(long_path)) {
+  if (long_paths.empty()) {
+    const std::string path = (std::filesystem::temp_directory_path() / "powerline-flight-10s.bin").string();
+    if (!std::filesystem::exists(path)) {
       sim::SimRunOptions so;
       so.scenario = "powerline-flight";
       so.seed = 1;
       so.duration_s = 10.0;
-      so.events_path = long_path;
+      so.events_path = path;
       sim::simulate_files(so);
     }
-    long_name = "powerline-flight-10s";
-  } else {
-    long_name = std::filesystem::path(long_path).stem().string();
+    long_paths.push_back(path);
   }
-  ctx.inputs.push_back(Input{long_name, bench::load(long_path)});
+  for (const std::string& path : long_paths) {
+    Input in{std::filesystem::path(path).stem().string(), bench::load(path)};
+    if (!in.rec.ok) {
+      std::fprintf(stderr, "%s not found\n", path.c_str());
+      return 2;
+    }
+    ctx.inputs.push_back(std::move(in));
+  }
 #ifdef PLTRACK_HAVE_OPENCL
   ctx.runtime = opencl::make_runtime({});
   ctx.device = ctx.runtime->device_name();

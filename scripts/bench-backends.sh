@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # Throughput of the reference and opencl backends side by side (events/s,
 # median of 5 runs, batch sizes 256 .. 1,000,000) on davis346_apriltag.txt and
-# a long simulated stream, with the opencl time split. Prints a Markdown table
+# long simulated streams, with the opencl time split. Prints a Markdown table
 # at the end; the raw Google Benchmark JSON goes to build-bench/bench_backends.json.
 #
-#   scripts/bench-backends.sh [--long FILE.bin] [--build DIR]
-#   default long stream: pltrack simulate powerline-flight --duration 20 (1 seed)
+#   scripts/bench-backends.sh [--long FILE.bin]... [--build DIR]
+#   default long streams: pltrack simulate powerline-flight --duration 20 and
+#   dense-64 --duration 5 (seed 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-bench
-long=""
+longs=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --long) long="$2"; shift 2 ;;
+    --long) longs+=(--long "$2"); shift 2 ;;
     --build) build="$2"; shift 2 ;;
     *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR]" >&2; exit 2 ;;
   esac
@@ -23,12 +24,16 @@ else
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLTRACK_BUILD_TESTS=OFF >/dev/null
 fi
 cmake --build "$build" -j "$(nproc)" --target pltrack bench_backends >/dev/null
-if [ -z "$long" ]; then
-  long="$build/powerline-flight-20s.bin"
-  [ -f "$long" ] || "$build/pltrack" simulate powerline-flight --seed 1 --duration 20 --out "$long"
+if [ ${#longs[@]} -eq 0 ]; then
+  for spec in powerline-flight:20 dense-64:5; do
+    name=${spec%%:*} secs=${spec##*:}
+    f="$build/$name-${secs}s.bin"
+    [ -f "$f" ] || "$build/pltrack" simulate "$name" --seed 1 --duration "$secs" --out "$f" >/dev/null
+    longs+=(--long "$f")
+  done
 fi
 "$build/pltrack" devices || true
 echo "machine: $(nproc) hardware threads, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "load before the run: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$build/bench/bench_backends" --long "$long" --benchmark_color=false \
+"$build/bench/bench_backends" "${longs[@]}" --benchmark_color=false \
   --benchmark_out="$build/bench_backends.json" --benchmark_out_format=json
