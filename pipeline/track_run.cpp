@@ -52,6 +52,7 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
       .raw("labels", labels.str())
       .add("dropped_outside", reader.counts().dropped_outside)
       .add("dropped_backwards", reader.counts().dropped_backwards)
+      .add("dropped_incomplete", reader.counts().dropped_incomplete)
       .add("clusters_created", c.clusters_created)
       .add("lines_created", c.lines_created)
       .add("promotions_merged", c.promotions_merged)
