@@ -120,6 +120,7 @@ void run_track(benchmark::State& state, const Context& ctx, const Input& in, con
 // Forwards to the console and keeps the medians for the final table.
 class TableReporter : public benchmark::ConsoleReporter {
  public:
+  TableReporter() : ConsoleReporter(OO_Tabular) {}  // no colour codes: the output goes to logs
   struct Row {
     double items_per_s = 0;
     std::map<std::string, double> counters;
