@@ -3,7 +3,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
-#include "io/writer.hpp"
+#include "io/convert.hpp"
 
 namespace pltrack::cli {
 
@@ -13,22 +13,12 @@ int cmd_convert(Args& args) {
   const auto paths = args.positionals(2, 2);
   const std::string& in = paths[0];
   const std::string& out = paths[1];
-  auto reader = io::open_events(in, options);
-  // The writer only replaces `out` in finish(): an error before leaves an
-  // existing file there untouched.
-  auto writer = io::open_writer(out, reader->sensor());
-  EventBatch batch;
-  std::uint64_t n = 0;
-  while (reader->next_batch(batch, 1 << 16)) {
-    writer->write(batch);
-    n += batch.size();
-  }
-  writer->finish();
+  const io::ConvertResult r = io::convert_events(in, out, options);
   if (!quiet) {
-    const io::ReadCounts& c = reader->counts();
+    const io::ReadCounts& c = r.counts;
     std::fprintf(stderr, "%s (%s, %dx%d) -> %s: %llu events; dropped %llu outside, %llu backwards, %llu incomplete\n",
-                 in.c_str(), std::string(io::format_name(reader->format())).c_str(), reader->sensor().width,
-                 reader->sensor().height, out.c_str(), static_cast<unsigned long long>(n),
+                 in.c_str(), std::string(io::format_name(r.format)).c_str(), r.sensor.width, r.sensor.height,
+                 out.c_str(), static_cast<unsigned long long>(r.events),
                  static_cast<unsigned long long>(c.dropped_outside), static_cast<unsigned long long>(c.dropped_backwards),
                  static_cast<unsigned long long>(c.dropped_incomplete));
   }

@@ -13,6 +13,7 @@ add_library(pltrack_io
   decompress.cpp
   aedat4_format.cpp
   open.cpp
+  convert.cpp
 )
 target_include_directories(pltrack_io PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_io PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD)

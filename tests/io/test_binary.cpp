@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "io/binary_format.hpp"
+#include "io/convert.hpp"
 #include "io/writer.hpp"
 #include "tests/io/io_test_util.hpp"
 #include "tests/io/sample_files.hpp"
@@ -12,11 +13,7 @@ namespace {
 
 // Reads `in` and writes every event to `out` (format from the extension).
 void convert(const std::string& in, const std::string& out, const io::ReaderOptions& o = {}) {
-  auto r = io::open_events(in, o);
-  auto w = io::open_writer(out, r->sensor());
-  EventBatch b;
-  while (r->next_batch(b, 1000)) w->write(b);
-  w->finish();
+  io::convert_events(in, out, o, 1000);
 }
 
 const char* kCanonicalText =

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "io/writer.hpp"
+#include "io/convert.hpp"
 #include "tests/io/io_test_util.hpp"
 #include "pipeline/track_run.hpp"
 #include "tests/support/test_data.hpp"
@@ -13,11 +13,7 @@ namespace pltrack::test {
 namespace {
 
 void convert(const std::string& in, const std::string& out, const io::ReaderOptions& o = {}) {
-  auto r = io::open_events(in, o);
-  auto w = io::open_writer(out, r->sensor());
-  EventBatch b;
-  while (r->next_batch(b, 4096)) w->write(b);
-  w->finish();
+  io::convert_events(in, out, o, 4096);
 }
 
 struct TrackOutput {
