@@ -14,11 +14,7 @@ function(pltrack_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# While several people work in one tree, -DPLTRACK_TEST_MODULES=reference
-# configures only the tests of the named modules.
-set(PLTRACK_TEST_MODULES "reference;io;sim;opencl" CACHE STRING "Test folders to build")
-foreach(module ${PLTRACK_TEST_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# One folder per module; each module's tests live in its folder.
+foreach(module reference io sim opencl regression)
+  add_subdirectory(${module})
 endforeach()
