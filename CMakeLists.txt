@@ -31,11 +31,14 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-# Everything includes from the project root: "reference/tracker.hpp", "io/reader.hpp".
+# Everything includes from the project root: "tracker/tracker.hpp", "io/reader.hpp".
 set(PLTRACK_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_subdirectory(io)
-add_subdirectory(reference)
+# Bottom to top: each folder depends only on those above it in this list.
+add_subdirectory(core)       # event and time types, batch sizes
+add_subdirectory(io)         # readers, writers, JSON
+add_subdirectory(tracker)    # the engine: state, commit, ticks, rules, Backend
+add_subdirectory(reference)  # the scalar backend
 if(PLTRACK_OPENCL)
   find_package(OpenCL REQUIRED)  # -DPLTRACK_OPENCL=OFF builds without the opencl backend
   add_subdirectory(host)

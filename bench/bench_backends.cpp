@@ -22,7 +22,7 @@
 
 #include "bench_support.hpp"
 #include "reference/reference_backend.hpp"
-#include "reference/tracker.hpp"
+#include "tracker/tracker.hpp"
 #include "sim/sim_run.hpp"
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/opencl_backend.hpp"

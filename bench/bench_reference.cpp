@@ -4,8 +4,8 @@
 
 #include "bench_support.hpp"
 #include "reference/reference_backend.hpp"
-#include "reference/sae_filter.hpp"
-#include "reference/tracker.hpp"
+#include "tracker/sae_filter.hpp"
+#include "tracker/tracker.hpp"
 
 namespace pltrack {
 namespace {

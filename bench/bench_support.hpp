@@ -7,7 +7,7 @@
 #include <string>
 
 #include "io/reader.hpp"
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::bench {
 

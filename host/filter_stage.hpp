@@ -7,8 +7,8 @@
 
 #include "host/device.hpp"
 #include "host/runtime.hpp"
-#include "reference/events.hpp"
-#include "reference/sae_filter.hpp"
+#include "core/events.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack::opencl {
 

@@ -8,7 +8,7 @@
 
 #include "io/json_writer.hpp"
 #include "host/verdict.hpp"
-#include "reference/match.hpp"
+#include "tracker/match.hpp"
 
 namespace pltrack::opencl {
 namespace {

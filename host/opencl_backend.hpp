@@ -13,7 +13,7 @@
 #include "host/filter_stage.hpp"
 #include "host/match_stage.hpp"
 #include "host/runtime.hpp"
-#include "reference/backend.hpp"
+#include "tracker/backend.hpp"
 
 namespace pltrack::opencl {
 

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "kernels/shared_types.h"
-#include "reference/events.hpp"
-#include "reference/match.hpp"
+#include "core/events.hpp"
+#include "tracker/match.hpp"
 
 namespace pltrack::opencl {
 

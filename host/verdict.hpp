@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "kernels/shared_types.h"
-#include "reference/objects.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/objects.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack::opencl {
 

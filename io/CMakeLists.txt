@@ -16,4 +16,4 @@ add_library(pltrack_io
   convert.cpp
 )
 target_include_directories(pltrack_io PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_io PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD)
+target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD)

@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "io/input_error.hpp"
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::io {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::io {
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::io {
 

@@ -3,7 +3,7 @@ add_library(pltrack_pipeline
   track_run.cpp
 )
 target_include_directories(pltrack_pipeline PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_pipeline PUBLIC pltrack_reference pltrack_io)
+target_link_libraries(pltrack_pipeline PUBLIC pltrack_tracker pltrack_reference pltrack_io)
 if(TARGET pltrack_opencl)
   target_link_libraries(pltrack_pipeline PUBLIC pltrack_opencl)  # defines PLTRACK_HAVE_OPENCL
 endif()

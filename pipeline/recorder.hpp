@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/file.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 

@@ -7,7 +7,7 @@
 #include "io/json_writer.hpp"
 #include "pipeline/recorder.hpp"
 #include "reference/reference_backend.hpp"
-#include "reference/tracker.hpp"
+#include "tracker/tracker.hpp"
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/opencl_backend.hpp"
 #endif

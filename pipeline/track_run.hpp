@@ -8,8 +8,8 @@
 #include <string>
 
 #include "io/reader.hpp"
-#include "reference/backend.hpp"
-#include "reference/params.hpp"
+#include "tracker/backend.hpp"
+#include "tracker/params.hpp"
 
 namespace pltrack {
 

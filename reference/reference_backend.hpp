@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "reference/backend.hpp"
-#include "reference/sae_filter.hpp"
+#include "tracker/backend.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack {
 

@@ -17,4 +17,4 @@ add_library(pltrack_sim
   evaluate.cpp
 )
 target_include_directories(pltrack_sim PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_sim PUBLIC pltrack_io)
+target_link_libraries(pltrack_sim PUBLIC pltrack_core pltrack_io)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 #include "sim/truth.hpp"
 
 namespace pltrack::sim {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 #include "sim/random.hpp"
 
 namespace pltrack::sim {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::sim {
 

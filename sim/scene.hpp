@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 #include "sim/motion.hpp"
 #include "sim/texture.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 #include "sim/noise.hpp"
 #include "sim/pixel_array.hpp"
 #include "sim/scene.hpp"

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 #include "sim/scene.hpp"
 
 namespace pltrack::sim {

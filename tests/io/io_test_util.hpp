@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "io/reader.hpp"
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack::test {
 

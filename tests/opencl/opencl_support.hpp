@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "host/runtime.hpp"
-#include "reference/events.hpp"
-#include "reference/match.hpp"
-#include "reference/objects.hpp"
+#include "core/events.hpp"
+#include "tracker/match.hpp"
+#include "tracker/objects.hpp"
 
 namespace pltrack::test {
 

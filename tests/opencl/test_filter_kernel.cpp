@@ -7,7 +7,7 @@
 
 #include "host/filter_stage.hpp"
 #include "opencl_support.hpp"
-#include "reference/sae_filter.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack {
 namespace {

@@ -15,7 +15,7 @@
 #include "pipeline/recorder.hpp"
 #include "pipeline/track_run.hpp"
 #include "reference/reference_backend.hpp"
-#include "reference/tracker.hpp"
+#include "tracker/tracker.hpp"
 #include "sim/sim_run.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/test_data.hpp"

@@ -1,7 +1,7 @@
 // Spec §3: refractory and neighbourhood filter.
 #include <gtest/gtest.h>
 
-#include "reference/sae_filter.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference/line_merge.hpp"
-#include "reference/runs.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/line_merge.hpp"
+#include "tracker/runs.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack {
 

@@ -3,9 +3,9 @@
 
 #include <cstdint>
 
-#include "reference/event_set.hpp"
-#include "reference/geometry.hpp"
-#include "reference/match.hpp"
+#include "tracker/event_set.hpp"
+#include "tracker/geometry.hpp"
+#include "tracker/match.hpp"
 
 namespace pltrack {
 

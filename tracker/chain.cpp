@@ -1,8 +1,8 @@
-#include "reference/chain.hpp"
+#include "tracker/chain.hpp"
 
 #include <cmath>
 
-#include "reference/geometry.hpp"
+#include "tracker/geometry.hpp"
 
 namespace pltrack {
 namespace {

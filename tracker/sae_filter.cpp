@@ -1,4 +1,4 @@
-#include "reference/sae_filter.hpp"
+#include "tracker/sae_filter.hpp"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 // Both are functions of exact moment sums, so they are deterministic.
 #pragma once
 
-#include "reference/moments.hpp"
+#include "tracker/moments.hpp"
 
 namespace pltrack {
 

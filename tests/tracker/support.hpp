@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "reference/reference_backend.hpp"
-#include "reference/tracker.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/tracker.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core_fixture.hpp"
-#include "reference/runs.hpp"
+#include "tracker/runs.hpp"
 
 namespace pltrack {
 namespace {

@@ -1,4 +1,4 @@
-pltrack_add_test(test_reference
+pltrack_add_test(test_tracker
   SOURCES
     test_params.cpp
     test_end_to_end.cpp

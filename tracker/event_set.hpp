@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/events.hpp"
-#include "reference/moments.hpp"
+#include "core/events.hpp"
+#include "tracker/moments.hpp"
 
 namespace pltrack {
 

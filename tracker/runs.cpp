@@ -1,4 +1,4 @@
-#include "reference/runs.hpp"
+#include "tracker/runs.hpp"
 
 #include <algorithm>
 

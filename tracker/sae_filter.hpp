@@ -2,9 +2,9 @@
 // The verdict depends only on the raw stream, never on the tracking state.
 #pragma once
 
-#include "reference/events.hpp"
-#include "reference/params.hpp"
-#include "reference/surface.hpp"
+#include "core/events.hpp"
+#include "tracker/params.hpp"
+#include "tracker/surface.hpp"
 
 namespace pltrack {
 

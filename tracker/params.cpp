@@ -1,4 +1,4 @@
-#include "reference/params.hpp"
+#include "tracker/params.hpp"
 
 #include <charconv>
 #include <cmath>

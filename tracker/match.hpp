@@ -4,8 +4,8 @@
 // with them, so this arithmetic is the definition of a match.
 #pragma once
 
-#include "reference/events.hpp"
-#include "reference/geometry.hpp"
+#include "core/events.hpp"
+#include "tracker/geometry.hpp"
 
 namespace pltrack {
 

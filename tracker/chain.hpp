@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "reference/events.hpp"
-#include "reference/params.hpp"
-#include "reference/surface.hpp"
+#include "core/events.hpp"
+#include "tracker/params.hpp"
+#include "tracker/surface.hpp"
 
 namespace pltrack {
 

@@ -1,4 +1,4 @@
-#include "reference/tracker.hpp"
+#include "tracker/tracker.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core_fixture.hpp"
-#include "reference/chain.hpp"
+#include "tracker/chain.hpp"
 
 namespace pltrack {
 namespace {

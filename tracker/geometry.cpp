@@ -1,4 +1,4 @@
-#include "reference/geometry.hpp"
+#include "tracker/geometry.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/chain.hpp"
-#include "reference/line_merge.hpp"
-#include "reference/events.hpp"
-#include "reference/objects.hpp"
-#include "reference/params.hpp"
-#include "reference/surface.hpp"
+#include "tracker/chain.hpp"
+#include "tracker/line_merge.hpp"
+#include "core/events.hpp"
+#include "tracker/objects.hpp"
+#include "tracker/params.hpp"
+#include "tracker/surface.hpp"
 
 namespace pltrack {
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <utility>
 
-#include "reference/match.hpp"
-#include "reference/objects.hpp"
+#include "tracker/match.hpp"
+#include "tracker/objects.hpp"
 
 namespace pltrack {
 

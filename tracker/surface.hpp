@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack {
 

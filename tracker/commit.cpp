@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference/line_merge.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/line_merge.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 

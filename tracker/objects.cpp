@@ -1,8 +1,8 @@
-#include "reference/objects.hpp"
+#include "tracker/objects.hpp"
 
 #include <cmath>
 
-#include "reference/params.hpp"
+#include "tracker/params.hpp"
 
 namespace pltrack {
 

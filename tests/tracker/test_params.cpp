@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "reference/params.hpp"
+#include "tracker/params.hpp"
 
 namespace pltrack {
 namespace {

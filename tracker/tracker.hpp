@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <memory>
 
-#include "reference/backend.hpp"
-#include "reference/tracker_core.hpp"
+#include "tracker/backend.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 

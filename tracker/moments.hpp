@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "reference/events.hpp"
+#include "core/events.hpp"
 
 namespace pltrack {
 

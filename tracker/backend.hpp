@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "reference/events.hpp"
-#include "reference/tracker_core.hpp"
+#include "core/events.hpp"
+#include "tracker/tracker_core.hpp"
 
 namespace pltrack {
 
