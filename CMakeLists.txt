@@ -45,6 +45,7 @@ if(PLTRACK_OPENCL)
 endif()
 add_subdirectory(pipeline)
 add_subdirectory(sim)
+add_subdirectory(render)     # frames, PNG / GIF / mp4 of events and tracks
 add_subdirectory(apps)
 
 if(PLTRACK_BUILD_TESTS)

@@ -6,7 +6,9 @@ add_executable(pltrack
   cmd_simulate.cpp
   cmd_evaluate.cpp
   cmd_devices.cpp
+  cmd_render.cpp
+  progress.cpp
 )
-target_link_libraries(pltrack PRIVATE pltrack_pipeline pltrack_sim)
+target_link_libraries(pltrack PRIVATE pltrack_pipeline pltrack_sim pltrack_render)
 # The CLI lands at build/pltrack.
 set_target_properties(pltrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

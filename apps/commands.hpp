@@ -13,6 +13,7 @@ int cmd_simulate(Args& args);
 int cmd_evaluate(Args& args);
 int cmd_convert(Args& args);
 int cmd_devices(Args& args);
+int cmd_render(Args& args);
 
 struct Command {
   const char* name;

@@ -29,6 +29,10 @@ const Command kCommands[] = {
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
+    {"render", "pltrack render FILE --out OUT.mp4|OUT.gif|OUT.png|FOLDER [--tracks T.csv] [--truth G.csv] [--fps 30] "
+               "[--window 20 (ms)] [--from S] [--to S] [--at S] [--scale 2] [--hold 20 (ms)] [--sensor S] "
+               "[--drop-invalid] [--quiet]",
+     "draw events with tracked lines (active red, hibernated yellow, initializing grey) as video, GIF or PNGs", cmd_render},
 };
 
 void print_help() {

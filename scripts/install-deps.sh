@@ -9,6 +9,8 @@ PACKAGES=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   liblz4-dev libzstd-dev
   clang-14 libclang-rt-14-dev
+  libpng-dev libgif-dev ffmpeg          # pltrack render: PNG, GIF, mp4
+  python3-matplotlib python3-numpy      # tools/plot.py (for /usr/bin/python3)
 )
 
 missing=()
