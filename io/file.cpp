@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "io/input_error.hpp"
@@ -41,6 +42,18 @@ void InputFile::seek(std::uint64_t offset) {
 }
 
 AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
+  if (path_ == "-") {  // standard output: nothing to rename, nothing to remove
+    to_stdout_ = true;
+    f_ = stdout;
+    return;
+  }
+  // Missing folders of an output are created, so "--tracks out/run1/t.csv" works as it reads.
+  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) throw std::runtime_error(path_ + ": cannot create the folder " + parent.string() + ": " + ec.message());
+  }
   tmp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
   f_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!f_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
@@ -48,6 +61,10 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
 }
 
 AtomicOutputFile::~AtomicOutputFile() {
+  if (to_stdout_) {
+    std::fflush(stdout);
+    return;
+  }
   if (!committed_) {
     if (f_) std::fclose(f_);
     std::remove(tmp_path_.c_str());
@@ -61,6 +78,11 @@ void AtomicOutputFile::write(const void* data, std::size_t n) {
 
 void AtomicOutputFile::commit() {
   if (committed_) return;
+  if (to_stdout_) {
+    if (std::fflush(stdout) != 0) throw std::runtime_error("standard output: write failed: " + std::string(std::strerror(errno)));
+    committed_ = true;
+    return;
+  }
   const bool ok = std::fflush(f_) == 0;
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;

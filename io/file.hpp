@@ -36,7 +36,8 @@ class InputFile {
 
 // Writes to "<path>.tmp-<pid>" and renames onto <path> in commit(), so an
 // error half way leaves any earlier file at <path> untouched. Without
-// commit() the temporary file is removed.
+// commit() the temporary file is removed. Missing parent folders are
+// created. The path "-" is standard output (written as it comes).
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path);
@@ -54,6 +55,7 @@ class AtomicOutputFile {
   std::string tmp_path_;
   std::FILE* f_ = nullptr;
   bool committed_ = false;
+  bool to_stdout_ = false;
 };
 
 // Writes a whole small file atomically.
