@@ -8,7 +8,9 @@ add_executable(pltrack
   cmd_devices.cpp
   cmd_render.cpp
   progress.cpp
+  help.cpp
 )
+target_compile_definitions(pltrack PRIVATE PLTRACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pltrack PRIVATE pltrack_pipeline pltrack_sim pltrack_render)
 # The CLI lands at build/pltrack.
 set_target_properties(pltrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

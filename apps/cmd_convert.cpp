@@ -3,6 +3,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
+#include "apps/progress.hpp"
 #include "io/convert.hpp"
 
 namespace pltrack::cli {
@@ -13,7 +14,10 @@ int cmd_convert(Args& args) {
   const auto paths = args.positionals(2, 2);
   const std::string& in = paths[0];
   const std::string& out = paths[1];
-  const io::ConvertResult r = io::convert_events(in, out, options);
+  Progress progress(in, quiet);
+  const io::ConvertResult r =
+      io::convert_events(in, out, options, 1 << 16, [&](std::uint64_t events) { progress.update(events); });
+  progress.done();
   if (!quiet) {
     const io::ReadCounts& c = r.counts;
     std::fprintf(stderr, "%s (%s, %dx%d) -> %s: %llu events; dropped %llu outside, %llu backwards, %llu incomplete\n",

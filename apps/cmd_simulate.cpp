@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "io/file.hpp"
 #include "io/sensor.hpp"
 #include "sim/sim_run.hpp"
@@ -73,9 +74,12 @@ int cmd_simulate(Args& args) {
   o.scenario = args.positionals(1, 1)[0];
   if (o.events_path.empty()) throw UsageError("--out EVENTS (.bin or .txt) is required");
 
+  Progress progress("", quiet);
+  o.progress = [&](std::uint64_t events, double fraction) { progress.update(events, fraction); };
   sim::SimRunResult r;
   try {
     r = sim::simulate_files(o);
+    progress.done();
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

@@ -5,6 +5,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
+#include "apps/progress.hpp"
 #include "pipeline/track_run.hpp"
 
 namespace pltrack::cli {
@@ -54,10 +55,14 @@ int cmd_track(Args& args) {
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");
+  o.relative_time = args.flag("--relative-time");
   const bool quiet = args.flag("--quiet");
   o.input = args.positionals(1, 1)[0];
 
+  Progress progress(o.input, quiet);
+  o.progress = [&](std::uint64_t events) { progress.update(events); };
   const TrackFigures f = run_track(o);
+  progress.done();
   if (!quiet) {
     std::fprintf(stderr,
                  "%s: %llu events, %llu passed the filter, %llu lines with ID, lifetime mean %.3f s / median %.3f s; "

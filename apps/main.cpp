@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "apps/help.hpp"
 #include "io/input_error.hpp"
 
 namespace pltrack::cli {
@@ -38,7 +39,7 @@ const Command kCommands[] = {
 void print_help() {
   std::printf(
       "pltrack: tracks straight lines (power lines) in event-camera streams.\n\n"
-      "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details)\n\ncommands:\n");
+      "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details; pltrack --version)\n\ncommands:\n");
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
       "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
     print_help();
     return argc < 2 ? 2 : 0;
   }
+  if (std::string(argv[1]) == "--version" || std::string(argv[1]) == "version") {
+    std::printf("%.*s\n", static_cast<int>(version_line().size()), version_line().data());
+    return 0;
+  }
   const std::string name = argv[1];
   for (const auto& c : kCommands) {
     if (name != c.name) continue;
@@ -61,6 +66,7 @@ int main(int argc, char** argv) {
     for (const auto& a : rest) {
       if (a == "--help" || a == "-h") {
         std::printf("usage: %s\n\n%s\n", c.usage, c.summary);
+        if (const auto o = command_options(c.name); !o.empty()) std::printf("\noptions:\n%.*s", static_cast<int>(o.size()), o.data());
         return 0;
       }
     }

@@ -16,7 +16,7 @@ std::string count(double n) {
   } else if (n >= 1e3) {
     std::snprintf(buf, sizeof buf, "%.1f k", n / 1e3);
   } else {
-    std::snprintf(buf, sizeof buf, "%.0f ", n);
+    std::snprintf(buf, sizeof buf, "%.0f", n);
   }
   return buf;
 }
@@ -25,7 +25,7 @@ std::string count(double n) {
 
 std::string progress_line(std::uint64_t events, double seconds, double fraction) {
   const double rate = seconds > 0 ? static_cast<double>(events) / seconds : 0;
-  std::string s = count(static_cast<double>(events)) + "events, " + count(rate) + "events/s";
+  std::string s = count(static_cast<double>(events)) + " events, " + count(rate) + " events/s";
   if (fraction >= 0 && fraction <= 1) {
     char buf[64];
     std::snprintf(buf, sizeof buf, ", %.0f%%", fraction * 100);
@@ -74,7 +74,8 @@ double Progress::file_fraction() {
 void Progress::update(std::uint64_t events, double fraction) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_ < std::chrono::milliseconds(250)) return;
+  // The first call shows at once (a long run says it is running), then at most every 250 ms.
+  if (shown_ && now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   if (fraction < 0) fraction = file_fraction();
   const double seconds = std::chrono::duration<double>(now - start_).count();

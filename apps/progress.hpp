@@ -36,7 +36,7 @@ class Progress {
   std::chrono::steady_clock::time_point last_;
 };
 
-// "12.3 M events, 4.56 M events/s, 42%, 8 s left" (no fraction: no percentage, no time left).
+// "12.3 M events, 4.6 M events/s, 42%, 8 s left" (no fraction: no percentage, no time left).
 std::string progress_line(std::uint64_t events, double seconds, double fraction);
 
 }  // namespace pltrack::cli

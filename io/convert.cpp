@@ -5,7 +5,7 @@
 namespace pltrack::io {
 
 ConvertResult convert_events(const std::string& in, const std::string& out, const ReaderOptions& options,
-                             std::size_t batch) {
+                             std::size_t batch, const std::function<void(std::uint64_t events)>& progress) {
   auto reader = open_events(in, options);
   auto writer = open_writer(out, reader->sensor());
   ConvertResult r;
@@ -13,6 +13,7 @@ ConvertResult convert_events(const std::string& in, const std::string& out, cons
   while (reader->next_batch(b, batch)) {
     writer->write(b);
     r.events += b.size();
+    if (progress) progress(r.events);
   }
   writer->finish();
   r.sensor = reader->sensor();

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "io/reader.hpp"
@@ -20,7 +21,9 @@ struct ConvertResult {
 // Reads `in` (any format) and writes `out` (format from the extension). The
 // writer only replaces `out` at the end: an error before leaves an existing
 // file there untouched.
+// `progress`, if set, is called after every batch with the events written so far.
 ConvertResult convert_events(const std::string& in, const std::string& out, const ReaderOptions& options = {},
-                             std::size_t batch = 1 << 16);
+                             std::size_t batch = 1 << 16,
+                             const std::function<void(std::uint64_t events)>& progress = {});
 
 }  // namespace pltrack::io

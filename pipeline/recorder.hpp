@@ -14,6 +14,10 @@ namespace pltrack {
 
 inline constexpr const char* kTrackCsvHeader = "t_us,id,state,x,y,theta_rad,length_px,vx_px_s,vy_px_s,events\n";
 inline constexpr const char* kLabelCsvHeader = "index,label,object\n";
+// Binary labels (a labels path ending in .bin; docs/formats.md): this magic,
+// then 5 bytes per input event in input order: the Label (uint8) and the
+// object (int32, little-endian, -1 for none). About 3.4x smaller than the CSV.
+inline constexpr char kLabelBinaryMagic[8] = {'P', 'L', 'T', 'L', 'B', 'L', '1', '\n'};
 
 // One track row as CSV (fixed decimals: the same bytes on every run).
 void append_track_csv(std::string& out, const TrackRow& r);
@@ -45,6 +49,10 @@ class RunRecorder final : public TrackerObserver {
   RunRecorder(const std::string& tracks_path, const std::string& labels_path);
   void on_label(std::uint64_t index, Label label, std::int64_t object) override;
   void on_track(const TrackRow& row) override;
+  // Tracks get a last column t_rel_s, seconds since `origin` (the first
+  // event): recordings with absolute Unix times stay readable. Call before
+  // the first track row; without it the tracks bytes are as always.
+  void set_relative_time(Micros origin);
   // Moves the finished files into place.
   void commit();
 
@@ -60,6 +68,9 @@ class RunRecorder final : public TrackerObserver {
   std::string label_buf_;
   LifetimeStats lifetimes_;
   std::uint64_t track_rows_ = 0;
+  bool binary_labels_ = false;
+  bool relative_time_ = false;
+  Micros time_origin_ = 0;
 };
 
 }  // namespace pltrack

@@ -84,7 +84,13 @@ TrackFigures run_track(const TrackOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
   const std::size_t read_size = std::max<std::size_t>(o.batch, 1 << 16);
-  while (reader->next_batch(batch, read_size)) tracker.push(batch);
+  std::uint64_t pushed = 0;
+  while (reader->next_batch(batch, read_size)) {
+    if (pushed == 0 && o.relative_time) recorder.set_relative_time(batch.t[0]);
+    tracker.push(batch);
+    pushed += batch.size();
+    if (o.progress) o.progress(pushed);
+  }
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

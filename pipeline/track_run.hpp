@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,9 @@ struct TrackOptions {
   std::string tracks_path;      // empty: not written
   std::string labels_path;
   std::string summary_path;
+  bool relative_time = false;   // tracks get a last column t_rel_s (seconds since the first event)
+  // Called after every read batch with the events tracked so far (the CLI's progress line).
+  std::function<void(std::uint64_t events)> progress;
 };
 
 struct TrackFigures {

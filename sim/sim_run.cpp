@@ -12,11 +12,20 @@ namespace {
 
 class WriterSink final : public EventSink {
  public:
-  explicit WriterSink(io::EventWriter& w) : w_(w) {}
-  void consume(const EventBatch& batch) override { w_.write(batch); }
+  WriterSink(io::EventWriter& w, const SimRunOptions& o, Micros duration) : w_(w), o_(o), duration_(duration) {}
+  void consume(const EventBatch& batch) override {
+    w_.write(batch);
+    events_ += batch.size();
+    if (o_.progress && !batch.empty() && duration_ > 0) {
+      o_.progress(events_, static_cast<double>(batch.t.back()) / static_cast<double>(duration_));
+    }
+  }
 
  private:
   io::EventWriter& w_;
+  const SimRunOptions& o_;
+  Micros duration_;
+  std::uint64_t events_ = 0;
 };
 
 }  // namespace
@@ -31,7 +40,7 @@ SimRunResult simulate_files(const SimRunOptions& o) {
   SimRunResult r;
   r.duration_us = s.duration_us;
   auto writer = io::open_writer(o.events_path, o.sensor);
-  WriterSink sink(*writer);
+  WriterSink sink(*writer, o, s.duration_us);
   r.stats = simulate(s.scene, s.sensor, o.seed, s.duration_us, sink);
   writer->finish();
   if (!o.truth_path.empty()) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -21,6 +22,8 @@ struct SimRunOptions {
   std::vector<std::pair<std::string, std::string>> sets;  // --set name=value, in order
   std::string events_path;           // .bin or .txt (required)
   std::string truth_path;            // empty: not written
+  // Called after every simulated batch: events so far, fraction of the duration done.
+  std::function<void(std::uint64_t events, double fraction)> progress;
 };
 
 struct SimRunResult {

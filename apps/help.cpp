@@ -1,0 +1,89 @@
+#include "apps/help.hpp"
+
+namespace pltrack::cli {
+namespace {
+
+// Shared by every command that reads events.
+#define PLTRACK_READER_OPTIONS                                                                        \
+  "  --sensor S           sensor size WxH or davis346, davis240, dvs128, vga, gen4\n"                \
+  "                       (default: the file's own size; text files: davis346 = 346x260)\n"          \
+  "  --drop-invalid       drop and count events outside the sensor, going backwards in time or\n"    \
+  "                       incomplete, instead of stopping with an error (default: stop)\n"
+
+struct Entry {
+  std::string_view command;
+  std::string_view options;
+};
+
+constexpr Entry kOptions[] = {
+    {"info", PLTRACK_READER_OPTIONS},
+    {"track",
+     PLTRACK_READER_OPTIONS
+     "  --backend NAME       reference or opencl (default: reference)\n"
+     "  --batch N            most events per microbatch (default: 65536)\n"
+     "  --device N           OpenCL device, as numbered by `pltrack devices` (default:\n"
+     "                       $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)\n"
+     "  --kernels-dir DIR    build the OpenCL kernels from DIR (default: $PLTRACK_KERNELS_DIR, else embedded)\n"
+     "  --params F.json      tracker parameters from a JSON file (default: built-in values, `pltrack params`)\n"
+     "  --set name=value     one parameter, after --params; repeatable\n"
+     "  --no-hibernation     never hibernate lines: the Everding-style baseline (default: hibernation on)\n"
+     "  --tracks OUT.csv     tracks, one row per line with an ID at every check (default: not written)\n"
+     "  --labels OUT.csv|OUT.bin  one label per input event; .bin: 5 bytes an event (docs/formats.md)\n"
+     "                       (default: not written)\n"
+     "  --relative-time      tracks get a last column t_rel_s: seconds since the first event (default: off)\n"
+     "  --summary OUT.json   counts, lifetimes, parameters, timing (default: not written)\n"
+     "  --quiet              no progress line and no report on stderr (default: both, progress on a terminal)\n"
+     "  An output \"-\" is standard output; missing folders of outputs are created.\n"},
+    {"params",
+     "  --params F.json      start from a JSON file (default: built-in values)\n"
+     "  --set name=value     one parameter; repeatable\n"},
+    {"simulate",
+     "  --list               list the scenarios and their parameters, then exit\n"
+     "  --seed N             random seed (default: 1)\n"
+     "  --duration S         simulated seconds (default: the scenario's duration_s)\n"
+     "  --sensor WxH         sensor size or name (default: davis346 = 346x260)\n"
+     "  --set name=value     one scenario parameter (see --list); repeatable\n"
+     "  --out EVENTS.bin|.txt  the events (required)\n"
+     "  --truth TRUTH.csv    ground truth lines (default: not written)\n"
+     "  --summary OUT.json   scenario, seed, figures, parameters (default: not written)\n"
+     "  --quiet              no progress line and no report on stderr\n"},
+    {"evaluate",
+     "  --tracks T.csv       tracks of `pltrack track` (required)\n"
+     "  --truth G.csv        ground truth of `pltrack simulate` (required)\n"
+     "  --summary OUT.json   also write the JSON there (default: standard output only)\n"
+     "  --max-angle-deg X    match gate: angle difference (default: 3)\n"
+     "  --max-distance-px X  match gate: midpoint to the true line (default: 3)\n"
+     "  --along-margin-px X  match gate: along the visible segment (default: 10)\n"
+     "  --interval-us N      evaluation grid, the tracker's check interval (default: 20000)\n"
+     "  --still-speed X      px/s below which a true line counts as still (default: 5)\n"},
+    {"convert",
+     PLTRACK_READER_OPTIONS
+     "  --quiet              no progress line and no report on stderr\n"},
+    {"devices", ""},
+    {"render",
+     PLTRACK_READER_OPTIONS
+     "  --out OUT            .mp4 (ffmpeg), .gif, .png (one frame) or a folder of PNGs (required)\n"
+     "  --tracks T.csv       tracked lines to draw (default: none, events only)\n"
+     "  --truth G.csv        true lines, thin (default: none)\n"
+     "  --fps N              frames per second of event time (default: 30)\n"
+     "  --window MS          events accumulated per frame, ms (default: 20)\n"
+     "  --from S             first frame, seconds from the first event (default: one window in)\n"
+     "  --to S               last frame at most, seconds from the first event (default: the last event)\n"
+     "  --at S               one frame at S (--from S --to S)\n"
+     "  --scale K            image pixels per sensor pixel, 1..16 (default: 2)\n"
+     "  --hold MS            a tracks row is drawn this long after its time (default: 20, the check interval)\n"
+     "  --quiet              no progress line and no report on stderr\n"},
+};
+
+}  // namespace
+
+std::string_view command_options(std::string_view command) {
+  for (const Entry& e : kOptions) {
+    if (e.command == command) return e.options;
+  }
+  return {};
+}
+
+std::string_view version_line() { return "pltrack " PLTRACK_VERSION; }
+
+}  // namespace pltrack::cli
