@@ -3,7 +3,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 
 namespace pltrack::cli {
 

@@ -5,6 +5,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
+#include "pipeline/params_json.hpp"
 #include "pipeline/track_run.hpp"
 
 namespace pltrack::cli {
@@ -65,7 +66,8 @@ int cmd_track(Args& args) {
                  o.input.c_str(), static_cast<unsigned long long>(f.events),
                  static_cast<unsigned long long>(f.passed_filter), static_cast<unsigned long long>(f.lines_with_id),
                  f.mean_lifetime_s, f.median_lifetime_s, f.wall_s, f.events_per_s, o.backend.c_str());
-    if (!f.backend_members.empty()) std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), f.backend_members.c_str());
+    if (!f.backend_figures.empty())
+      std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), figures_text(f.backend_figures).c_str());
   }
   return 0;
 }

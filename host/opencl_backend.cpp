@@ -6,7 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "io/json_writer.hpp"
 #include "host/verdict.hpp"
 #include "tracker/match.hpp"
 
@@ -256,34 +255,33 @@ OpenClTiming OpenClBackend::timing() const {
   return t;
 }
 
-std::string OpenClBackend::summary_members() const {
+std::vector<BackendFigure> OpenClBackend::figures() const {
   const OpenClCounters& c = counters_;
   const OpenClTiming t = timing();
-  io::JsonObject j;
-  j.add("opencl_device", runtime_->device_name())
-      .add("opencl_device_index", runtime_->device_index())
-      .add("kernel_sources", runtime_->sources_origin())
-      .add("kernel_cache", runtime_->cache_status())
-      .add("host_confirmations", c.host_confirmations)
-      .add("host_confirmation_tests", c.host_confirmation_tests)
-      .add("kernel_list_overflows", c.list_overflows)
-      .add("host_tests_new_objects", c.host_tests_new_objects)
-      .add("host_new_object_tests", c.host_new_object_tests)
-      .add("filter_batches", c.filter_batches)
-      .add("match_launches", c.match_launches)
-      .add("delta_launches", c.delta_launches)
-      .add("snapshot_epochs", c.snapshot_epochs)
-      .add("records_uploaded", static_cast<std::uint64_t>(match_.records_uploaded()))
-      .add("time_build_s", runtime_->build_seconds())
-      .add("time_filter_kernel_s", t.filter_kernel_s)
-      .add("time_match_kernel_s", t.match_kernel_s)
-      .add("time_delta_kernel_s", t.delta_kernel_s)
-      .add("time_transfer_s", t.transfer_s)
-      .add("time_host_commit_s", t.host_commit_s)
-      .add("time_host_snapshot_s", t.host_snapshot_s)
-      .add("time_host_wait_s", t.host_wait_s);
-  const std::string s = j.str();
-  return s.substr(1, s.size() - 2);
+  return {
+      {"opencl_device", runtime_->device_name()},
+      {"opencl_device_index", static_cast<std::int64_t>(runtime_->device_index())},
+      {"kernel_sources", std::string(runtime_->sources_origin())},
+      {"kernel_cache", std::string(runtime_->cache_status())},
+      {"host_confirmations", c.host_confirmations},
+      {"host_confirmation_tests", c.host_confirmation_tests},
+      {"kernel_list_overflows", c.list_overflows},
+      {"host_tests_new_objects", c.host_tests_new_objects},
+      {"host_new_object_tests", c.host_new_object_tests},
+      {"filter_batches", c.filter_batches},
+      {"match_launches", c.match_launches},
+      {"delta_launches", c.delta_launches},
+      {"snapshot_epochs", c.snapshot_epochs},
+      {"records_uploaded", static_cast<std::uint64_t>(match_.records_uploaded())},
+      {"time_build_s", runtime_->build_seconds()},
+      {"time_filter_kernel_s", t.filter_kernel_s},
+      {"time_match_kernel_s", t.match_kernel_s},
+      {"time_delta_kernel_s", t.delta_kernel_s},
+      {"time_transfer_s", t.transfer_s},
+      {"time_host_commit_s", t.host_commit_s},
+      {"time_host_snapshot_s", t.host_snapshot_s},
+      {"time_host_wait_s", t.host_wait_s},
+  };
 }
 
 }  // namespace pltrack::opencl

@@ -56,7 +56,7 @@ class OpenClBackend final : public Backend {
   std::string name() const override { return "opencl"; }
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
-  std::string summary_members() const override;
+  std::vector<BackendFigure> figures() const override;
 
   const OpenClCounters& counters() const { return counters_; }
   OpenClTiming timing() const;

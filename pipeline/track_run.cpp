@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <variant>
 
 #include "io/file.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
+#include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
 #include "reference/reference_backend.hpp"
 #include "tracker/tracker.hpp"
@@ -29,6 +31,32 @@ std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor
   (void)options;
   throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference; built without OpenCL)");
 #endif
+}
+
+namespace {
+
+// The figures' members, formatted as every other summary member.
+void add_figures(io::JsonObject& j, const std::vector<BackendFigure>& figures) {
+  for (const BackendFigure& f : figures) {
+    std::visit([&](const auto& v) { j.add(f.name, v); }, f.value);
+  }
+}
+
+}  // namespace
+
+std::string figures_text(const std::vector<BackendFigure>& figures) {
+  std::string out;
+  for (const BackendFigure& f : figures) {
+    if (!out.empty()) out += ", ";
+    out += f.name + "=";
+    // Strings as they are, numbers formatted as in the summary.
+    if (const auto* text = std::get_if<std::string>(&f.value)) {
+      out += *text;
+    } else {
+      out += std::visit([](const auto& v) { return io::json_value(v); }, f.value);
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -64,7 +92,7 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
       .add("track_rows", f.track_rows)
       .add("ticks", c.ticks)
       .add("check_ticks", c.check_ticks);
-  j.members(tracker.backend().summary_members());
+  add_figures(j, tracker.backend().figures());
   j.raw("params", params_to_json(o.params));
   // Timing last: everything before it is deterministic.
   j.add("wall_s", f.wall_s).add("events_per_s", f.events_per_s, 1);
@@ -100,7 +128,7 @@ TrackFigures run_track(const TrackOptions& o) {
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = recorder.track_rows();
   f.summary_json = summary_json(o, *reader, tracker, recorder, f);
-  f.backend_members = tracker.backend().summary_members();
+  f.backend_figures = tracker.backend().figures();
   recorder.commit();
   if (!o.summary_path.empty()) io::write_file_atomic(o.summary_path, f.summary_json + "\n");
   return f;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/reader.hpp"
 #include "tracker/backend.hpp"
@@ -36,8 +37,11 @@ struct TrackFigures {
   double events_per_s = 0;
   std::uint64_t track_rows = 0;
   std::string summary_json;  // what --summary writes
-  std::string backend_members;  // the backend's own summary members (JSON "k": v, ...), or empty
+  std::vector<BackendFigure> backend_figures;  // the backend's own figures (also in the summary)
 };
+
+// The backend's figures as one line of text, "name=value, ..." (the CLI's stderr line).
+std::string figures_text(const std::vector<BackendFigure>& figures);
 
 // Builds a backend by name: "reference", or "opencl" where it is built in.
 // Throws std::invalid_argument for an unknown name.

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "sim/csv_table.hpp"
 #include "sim/vec2.hpp"
 

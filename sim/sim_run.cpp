@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
 #include "io/writer.hpp"
 #include "sim/truth.hpp"
 

@@ -3,12 +3,22 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "core/events.hpp"
 #include "tracker/tracker_core.hpp"
 
 namespace pltrack {
+
+// One figure a backend reports about its run (device, counters, time split).
+// pipeline/ writes them into the summary and the CLI's stderr line.
+struct BackendFigure {
+  std::string name;
+  std::variant<std::uint64_t, std::int64_t, double, std::string> value;
+};
 
 class Backend {
  public:
@@ -20,8 +30,8 @@ class Backend {
   // A microbatch: events [begin, end) of the batch last given to prepare(),
   // all earlier than core.next_tick(), with every tick before them run.
   virtual void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) = 0;
-  // Backend-specific figures for the summary, as JSON members ("k": v, ...), or empty.
-  virtual std::string summary_members() const { return {}; }
+  // Backend-specific figures for the summary, in the order to report them.
+  virtual std::vector<BackendFigure> figures() const { return {}; }
 };
 
 }  // namespace pltrack

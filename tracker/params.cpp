@@ -128,73 +128,10 @@ void set_param(Params& p, std::string_view name, std::string_view value) {
       e->member);
 }
 
-void apply_params_json(Params& p, std::string_view json, const std::string& source) {
-  // A flat object of "name": value pairs; values are numbers or true/false.
-  std::size_t i = 0;
-  auto fail = [&](const std::string& what) {
-    throw std::invalid_argument(source + ": byte " + std::to_string(i) + ": " + what);
-  };
-  auto skip_ws = [&] {
-    while (i < json.size() && (json[i] == ' ' || json[i] == '\t' || json[i] == '\n' || json[i] == '\r')) ++i;
-  };
-  skip_ws();
-  if (i >= json.size() || json[i] != '{') fail("expected '{'");
-  ++i;
-  skip_ws();
-  if (i < json.size() && json[i] == '}') return;
-  for (;;) {
-    skip_ws();
-    if (i >= json.size() || json[i] != '"') fail("expected a quoted parameter name");
-    const std::size_t name_start = ++i;
-    while (i < json.size() && json[i] != '"') ++i;
-    if (i >= json.size()) fail("unterminated name");
-    const std::string_view name = json.substr(name_start, i - name_start);
-    ++i;
-    skip_ws();
-    if (i >= json.size() || json[i] != ':') fail("expected ':'");
-    ++i;
-    skip_ws();
-    const std::size_t value_start = i;
-    while (i < json.size() && json[i] != ',' && json[i] != '}' && json[i] != ' ' && json[i] != '\n' && json[i] != '\t' &&
-           json[i] != '\r') {
-      ++i;
-    }
-    try {
-      set_param(p, name, json.substr(value_start, i - value_start));
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-    skip_ws();
-    if (i >= json.size()) fail("expected ',' or '}'");
-    if (json[i] == '}') {
-      ++i;
-      skip_ws();
-      if (i != json.size()) fail("trailing characters after the object");
-      return;
-    }
-    if (json[i] != ',') fail("expected ',' or '}'");
-    ++i;
-  }
-}
-
 std::vector<ParamInfo> list_params(const Params& p) {
   std::vector<ParamInfo> out;
   for (const auto& e : entries()) out.push_back({e.name, value_text(p, e.member), e.help});
   return out;
-}
-
-std::string params_to_json(const Params& p) {
-  std::string out = "{";
-  bool first = true;
-  for (const auto& e : entries()) {
-    if (!first) out += ", ";
-    first = false;
-    out += '"';
-    out += e.name;
-    out += "\": ";
-    out += value_text(p, e.member);
-  }
-  return out + "}";
 }
 
 void Params::validate() const {

@@ -69,21 +69,18 @@ struct Params {
   void validate() const;
 };
 
-// Name-based access, for --set and --params files.
+// Name-based access, for --set and parameter files (pipeline/params_json.hpp
+// reads those; JSON itself lives in io/).
 // Throws std::invalid_argument for an unknown name or an unparsable value.
 void set_param(Params& p, std::string_view name, std::string_view value);
-
-// Applies a flat JSON object {"name": number-or-bool, ...}.
-void apply_params_json(Params& p, std::string_view json, const std::string& source_name);
 
 struct ParamInfo {
   std::string name;
   std::string value;  // current value as text
   std::string help;
 };
+// Every parameter in table order; `value` is also valid JSON (a number, or
+// true / false).
 std::vector<ParamInfo> list_params(const Params& p);
-
-// All parameters as one JSON object (for summaries and reproducibility).
-std::string params_to_json(const Params& p);
 
 }  // namespace pltrack

@@ -40,12 +40,8 @@ std::string hex(std::uint64_t v) {
 // The summary without what differs between runs or machines: the input path,
 // the backend's name and own figures, and the timing members. The reference
 // backend's summary is the common part; its members are kept in order.
-std::string deterministic_summary(const std::string& json, const std::string& backend_members) {
+std::string deterministic_summary(const std::string& json, const std::vector<BackendFigure>& figures) {
   std::string s = json;
-  if (!backend_members.empty()) {
-    const auto at = s.find(backend_members);
-    if (at != std::string::npos) s.erase(at, backend_members.size() + 2);  // ", " after it
-  }
   auto erase_member = [&](const std::string& key) {
     const auto at = s.find("\"" + key + "\": ");
     if (at == std::string::npos) return;
@@ -55,6 +51,7 @@ std::string deterministic_summary(const std::string& json, const std::string& ba
     s.erase(at, end - at);
   };
   for (const char* key : {"input", "backend", "wall_s", "events_per_s"}) erase_member(key);
+  for (const BackendFigure& f : figures) erase_member(f.name);
   return s;
 }
 
@@ -137,7 +134,7 @@ TEST_P(Digests, OutputsMatchThePinnedDigests) {
     const TrackFigures f = run_track(o);
     const std::string line = "tracks=" + hex(fnv1a(test::read_file(o.tracks_path))) +
                              " labels=" + hex(fnv1a(test::read_file(o.labels_path))) +
-                             " summary=" + hex(fnv1a(deterministic_summary(f.summary_json, f.backend_members)));
+                             " summary=" + hex(fnv1a(deterministic_summary(f.summary_json, f.backend_figures)));
     const auto it = expected.find(c.name);
     ASSERT_NE(it, expected.end()) << "no pinned digest for " << c.name << "; add this line to tests/regression/digests.txt:\n"
                                   << c.name << " " << line;

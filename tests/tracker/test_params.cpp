@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "pipeline/params_json.hpp"
 #include "tracker/params.hpp"
 
 namespace pltrack {
@@ -52,6 +53,33 @@ TEST(Params, JsonRoundTripsThroughItsOwnOutput) {
   p.hibernation = false;
   Params q;
   apply_params_json(q, params_to_json(p), "roundtrip");
+  EXPECT_EQ(params_to_json(p), params_to_json(q));
+}
+
+TEST(Params, JsonErrorsNameTheFileAndByteOrMember) {
+  Params p;
+  try {
+    apply_params_json(p, "{\"line_reach_px\": 12,, }", "my.json");
+    FAIL() << "malformed JSON accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("my.json: byte 21"), std::string::npos) << e.what();
+  }
+  try {
+    apply_params_json(p, R"({"line_reach_px": "12"})", "my.json");
+    FAIL() << "a string value accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line_reach_px"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Params, SummaryParamsBlockReadsBackAsAParameterFile) {
+  Params p;
+  p.line_reach_px = 8.5;
+  p.refit_interval_us = 4000;
+  p.check_interval_us = 16000;
+  const std::string summary = R"({"input": "x.txt", "events": 10, "params": )" + params_to_json(p) + R"(, "wall_s": 0.5})";
+  Params q;
+  apply_params_json(q, summary, "summary.json");
   EXPECT_EQ(params_to_json(p), params_to_json(q));
 }
 

@@ -1,0 +1,21 @@
+// Parameter files: JSON (parsed and formatted by io/json.hpp) to and from
+// Params (named access in tracker/params.hpp).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "tracker/params.hpp"
+
+namespace pltrack {
+
+// Applies a flat JSON object {"name": number-or-bool, ...}, or the "params"
+// member of a `pltrack track` summary. Throws std::invalid_argument naming
+// `source` (and the byte offset for malformed JSON).
+void apply_params_json(Params& p, std::string_view json, const std::string& source);
+
+// All parameters as one JSON object, in table order (summaries; reads back
+// with apply_params_json to the same values).
+std::string params_to_json(const Params& p);
+
+}  // namespace pltrack
