@@ -1,6 +1,7 @@
 // pltrack info: the figures of an event file, as one JSON object.
 #include <cstdio>
 
+#include "core/batching.hpp"
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
 #include "io/json.hpp"
@@ -14,7 +15,7 @@ int cmd_info(Args& args) {
   std::uint64_t n = 0, on = 0, sum_x = 0, sum_y = 0;
   Micros t_first = 0, t_last = 0;
   EventBatch batch;
-  while (reader->next_batch(batch, 1 << 16)) {
+  while (reader->next_batch(batch, kDefaultReadChunk)) {
     if (n == 0) t_first = batch.t.front();
     t_last = batch.t.back();
     n += batch.size();
@@ -26,15 +27,21 @@ int cmd_info(Args& args) {
   }
   const SensorSize s = reader->sensor();
   const io::ReadCounts& c = reader->counts();
-  std::printf(
-      "{\"file\": %s, \"format\": \"%s\", \"width\": %d, \"height\": %d, \"events\": %llu, \"on\": %llu, "
-      "\"sum_x\": %llu, \"sum_y\": %llu, \"t_first_us\": %lld, \"t_last_us\": %lld, \"dropped_outside\": %llu, "
-      "\"dropped_backwards\": %llu, \"dropped_incomplete\": %llu}\n",
-      io::json_quote(path).c_str(), std::string(io::format_name(reader->format())).c_str(), s.width, s.height,
-      static_cast<unsigned long long>(n), static_cast<unsigned long long>(on), static_cast<unsigned long long>(sum_x),
-      static_cast<unsigned long long>(sum_y), static_cast<long long>(t_first), static_cast<long long>(t_last),
-      static_cast<unsigned long long>(c.dropped_outside), static_cast<unsigned long long>(c.dropped_backwards),
-      static_cast<unsigned long long>(c.dropped_incomplete));
+  io::JsonObject j;
+  j.add("file", path)
+      .add("format", io::format_name(reader->format()))
+      .add("width", s.width)
+      .add("height", s.height)
+      .add("events", n)
+      .add("on", on)
+      .add("sum_x", sum_x)
+      .add("sum_y", sum_y)
+      .add("t_first_us", t_first)
+      .add("t_last_us", t_last)
+      .add("dropped_outside", c.dropped_outside)
+      .add("dropped_backwards", c.dropped_backwards)
+      .add("dropped_incomplete", c.dropped_incomplete);
+  std::printf("%s\n", j.str().c_str());
   return 0;
 }
 

@@ -45,13 +45,13 @@ int cmd_track(Args& args) {
   }
   if (auto d = args.value("--device")) {
     try {
-      o.device = std::stoi(*d);
+      o.backend_options.device = std::stoi(*d);
     } catch (const std::logic_error&) {
       throw UsageError("bad --device \"" + *d + "\"");
     }
-    if (o.device < 0) throw UsageError("--device must be >= 0");
+    if (o.backend_options.device < 0) throw UsageError("--device must be >= 0");
   }
-  o.kernels_dir = args.value("--kernels-dir").value_or("");
+  o.backend_options.kernels_dir = args.value("--kernels-dir").value_or("");
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");

@@ -15,18 +15,17 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <thread>
 #include <memory>
+#include <thread>
+#include <variant>
 #include <string>
 #include <vector>
 
 #include "bench_support.hpp"
-#include "reference/reference_backend.hpp"
-#include "tracker/tracker.hpp"
+#include "core/batching.hpp"
+#include "pipeline/backends.hpp"
 #include "sim/sim_run.hpp"
-#ifdef PLTRACK_HAVE_OPENCL
-#include "host/opencl_backend.hpp"
-#endif
+#include "tracker/tracker.hpp"
 
 namespace pltrack {
 namespace {
@@ -38,10 +37,9 @@ struct Input {
   bench::Recording rec;
 };
 
-// The input batches a reader would hand over (run_track reads
-// max(batch, 65536) events at a time).
+// The input batches a reader would hand over (run_track's read chunk).
 std::vector<EventBatch> split(const EventBatch& all, std::size_t batch) {
-  const std::size_t read = std::max<std::size_t>(batch, 1 << 16);
+  const std::size_t read = read_chunk_for(batch);
   std::vector<EventBatch> out;
   for (std::size_t b = 0; b < all.size(); b += read) {
     EventBatch part;
@@ -55,50 +53,45 @@ std::vector<EventBatch> split(const EventBatch& all, std::size_t batch) {
   return out;
 }
 
+// A backend figure by name, as a number (0 where the backend has none).
+double figure(const std::vector<BackendFigure>& figures, const std::string& name) {
+  for (const BackendFigure& f : figures) {
+    if (f.name != name) continue;
+    if (const auto* d = std::get_if<double>(&f.value)) return *d;
+    if (const auto* u = std::get_if<std::uint64_t>(&f.value)) return static_cast<double>(*u);
+    if (const auto* i = std::get_if<std::int64_t>(&f.value)) return static_cast<double>(*i);
+  }
+  return 0;
+}
+
 struct Context {
   std::vector<Input> inputs;
-#ifdef PLTRACK_HAVE_OPENCL
-  std::shared_ptr<const opencl::Runtime> runtime;
-#endif
+  BackendFactory factory;  // keeps the OpenCL runtime across runs
   std::string device = "none";
 };
 
-void run_track(benchmark::State& state, const Context& ctx, const Input& in, const std::string& backend,
+void run_track(benchmark::State& state, Context& ctx, const Input& in, const std::string& backend,
                std::size_t batch) {
   const Params params;
-  (void)ctx;  // holds the OpenCL runtime where it is built in
   const std::vector<EventBatch> parts = split(in.rec.events, batch);
   double filter = 0, match = 0, delta = 0, transfer = 0, commit = 0, wait = 0;
-  std::uint64_t ids = 0, confirmations = 0, new_objects = 0, delta_launches = 0;
+  double confirmations = 0, new_objects = 0, delta_launches = 0;
+  std::uint64_t ids = 0;
   for (auto _ : state) {
-    std::unique_ptr<Backend> be;
-#ifdef PLTRACK_HAVE_OPENCL
-    const opencl::OpenClBackend* ocl = nullptr;
-    if (backend == "opencl") {
-      auto b = std::make_unique<opencl::OpenClBackend>(ctx.runtime, in.rec.sensor, params);
-      ocl = b.get();
-      be = std::move(b);
-    }
-#endif
-    if (!be) be = std::make_unique<ReferenceBackend>(in.rec.sensor, params);
-    Tracker t(in.rec.sensor, params, std::move(be), nullptr, batch);
+    Tracker t(in.rec.sensor, params, ctx.factory.make(backend, in.rec.sensor, params), nullptr, batch);
     for (const EventBatch& p : parts) t.push(p);
     t.finish();
     ids = t.core().counts().ids_given;
-#ifdef PLTRACK_HAVE_OPENCL
-    if (ocl) {
-      const opencl::OpenClTiming tm = ocl->timing();
-      filter += tm.filter_kernel_s;
-      match += tm.match_kernel_s;
-      delta += tm.delta_kernel_s;
-      transfer += tm.transfer_s;
-      commit += tm.host_commit_s;
-      wait += tm.host_wait_s;
-      confirmations = ocl->counters().host_confirmations;
-      new_objects = ocl->counters().host_tests_new_objects;
-      delta_launches = ocl->counters().delta_launches;
-    }
-#endif
+    const std::vector<BackendFigure> f = t.backend().figures();
+    filter += figure(f, "time_filter_kernel_s");
+    match += figure(f, "time_match_kernel_s");
+    delta += figure(f, "time_delta_kernel_s");
+    transfer += figure(f, "time_transfer_s");
+    commit += figure(f, "time_host_commit_s");
+    wait += figure(f, "time_host_wait_s");
+    confirmations = figure(f, "host_confirmations");
+    new_objects = figure(f, "host_tests_new_objects");
+    delta_launches = figure(f, "delta_launches");
     benchmark::DoNotOptimize(ids);
   }
   const double n = static_cast<double>(state.iterations());
@@ -111,9 +104,9 @@ void run_track(benchmark::State& state, const Context& ctx, const Input& in, con
     state.counters["transfer_ms"] = 1e3 * transfer / n;
     state.counters["commit_ms"] = 1e3 * commit / n;
     state.counters["wait_ms"] = 1e3 * wait / n;
-    state.counters["host_confirmations"] = static_cast<double>(confirmations);
-    state.counters["host_tests_new_objects"] = static_cast<double>(new_objects);
-    state.counters["delta_launches"] = static_cast<double>(delta_launches);
+    state.counters["host_confirmations"] = confirmations;
+    state.counters["host_tests_new_objects"] = new_objects;
+    state.counters["delta_launches"] = delta_launches;
   }
 }
 
@@ -195,15 +188,16 @@ int main(int argc, char** argv) {
     }
     ctx.inputs.push_back(std::move(in));
   }
-#ifdef PLTRACK_HAVE_OPENCL
-  ctx.runtime = opencl::make_runtime({});
-  ctx.device = ctx.runtime->device_name();
-#endif
-
-  std::vector<std::string> backends = {"reference"};
-#ifdef PLTRACK_HAVE_OPENCL
-  backends.push_back("opencl");
-#endif
+  const std::vector<std::string> backends = BackendFactory::available();
+  if (!ctx.inputs.empty()) {
+    for (const std::string& be : backends) {
+      // The OpenCL device's name, from a backend made once up front (it also builds the kernels).
+      const auto b = ctx.factory.make(be, ctx.inputs.front().rec.sensor, Params{});
+      for (const BackendFigure& f : b->figures()) {
+        if (f.name == "opencl_device") ctx.device = std::get<std::string>(f.value);
+      }
+    }
+  }
   for (const Input& in : ctx.inputs) {
     for (const std::size_t batch : kBatches) {
       for (const std::string& be : backends) {

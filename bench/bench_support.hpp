@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
 #include "core/events.hpp"
 
@@ -29,7 +30,7 @@ inline Recording load(const std::string& path, const io::ReaderOptions& options 
   if (!std::filesystem::exists(path)) return r;
   auto reader = io::open_events(path, options);
   EventBatch b;
-  while (reader->next_batch(b, 1 << 16)) {
+  while (reader->next_batch(b, kDefaultReadChunk)) {
     for (std::size_t i = 0; i < b.size(); ++i) r.events.push_back(b[i]);
   }
   r.sensor = reader->sensor();

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
 
 namespace pltrack::io {
@@ -21,6 +22,6 @@ struct ConvertResult {
 // writer only replaces `out` at the end: an error before leaves an existing
 // file there untouched.
 ConvertResult convert_events(const std::string& in, const std::string& out, const ReaderOptions& options = {},
-                             std::size_t batch = 1 << 16);
+                             std::size_t batch = kDefaultReadChunk);
 
 }  // namespace pltrack::io

@@ -4,34 +4,14 @@
 #include <stdexcept>
 #include <variant>
 
+#include "core/batching.hpp"
 #include "io/file.hpp"
 #include "io/json.hpp"
 #include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
-#include "reference/reference_backend.hpp"
 #include "tracker/tracker.hpp"
-#ifdef PLTRACK_HAVE_OPENCL
-#include "host/opencl_backend.hpp"
-#endif
 
 namespace pltrack {
-
-std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
-                                      const TrackOptions& options) {
-  if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
-#ifdef PLTRACK_HAVE_OPENCL
-  if (name == "opencl") {
-    opencl::RuntimeOptions ro;
-    ro.device = options.device;
-    ro.kernels_dir = options.kernels_dir;
-    return std::make_unique<opencl::OpenClBackend>(opencl::make_runtime(ro), sensor, params);
-  }
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference, opencl)");
-#else
-  (void)options;
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference; built without OpenCL)");
-#endif
-}
 
 namespace {
 
@@ -106,12 +86,12 @@ TrackFigures run_track(const TrackOptions& o) {
   auto reader = io::open_events(o.input, o.reader);
   const SensorSize sensor = reader->sensor();
   RunRecorder recorder(o.tracks_path, o.labels_path);
-  Tracker tracker(sensor, o.params, make_backend(o.backend, sensor, o.params, o), &recorder, o.batch);
+  Tracker tracker(sensor, o.params, BackendFactory(o.backend_options).make(o.backend, sensor, o.params), &recorder, o.batch);
 
   // Wall time is measured around the algorithm, never used inside it.
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
-  const std::size_t read_size = std::max<std::size_t>(o.batch, 1 << 16);
+  const std::size_t read_size = read_chunk_for(o.batch);
   while (reader->next_batch(batch, read_size)) tracker.push(batch);
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
+#include "pipeline/backends.hpp"
 #include "tracker/backend.hpp"
 #include "tracker/params.hpp"
 
@@ -19,9 +21,8 @@ struct TrackOptions {
   io::ReaderOptions reader;
   Params params;
   std::string backend = "reference";
-  std::size_t batch = 1 << 16;  // max events per microbatch
-  int device = -1;              // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
-  std::string kernels_dir;      // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
+  std::size_t batch = kDefaultMicrobatch;  // max events per microbatch (core/batching.hpp)
+  BackendOptions backend_options;
   std::string tracks_path;      // empty: not written
   std::string labels_path;
   std::string summary_path;
@@ -42,11 +43,6 @@ struct TrackFigures {
 
 // The backend's figures as one line of text, "name=value, ..." (the CLI's stderr line).
 std::string figures_text(const std::vector<BackendFigure>& figures);
-
-// Builds a backend by name: "reference", or "opencl" where it is built in.
-// Throws std::invalid_argument for an unknown name.
-std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
-                                      const TrackOptions& options);
 
 TrackFigures run_track(const TrackOptions& options);
 

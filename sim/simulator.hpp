@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/batching.hpp"
 #include "core/events.hpp"
 #include "sim/noise.hpp"
 #include "sim/pixel_array.hpp"
@@ -43,7 +44,7 @@ struct SimStats {
 // Simulates [0, duration_us) and feeds `sink`. Deterministic: the same
 // scene, settings and seed give the same events.
 SimStats simulate(const Scene& scene, const SensorSettings& settings, std::uint64_t seed, Micros duration_us,
-                  EventSink& sink, std::size_t batch_size = 1 << 16);
+                  EventSink& sink, std::size_t batch_size = kDefaultReadChunk);
 
 // A sink that keeps everything (tests, small runs).
 class CollectSink final : public EventSink {

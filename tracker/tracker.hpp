@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 
+#include "core/batching.hpp"
 #include "tracker/backend.hpp"
 #include "tracker/tracker_core.hpp"
 
@@ -15,7 +16,7 @@ class Tracker {
  public:
   // max_batch: the most events in one microbatch (>= 1).
   Tracker(SensorSize sensor, const Params& params, std::unique_ptr<Backend> backend, TrackerObserver* observer,
-          std::size_t max_batch = 1 << 16);
+          std::size_t max_batch = kDefaultMicrobatch);
 
   // Events must be in time order, also across calls, and inside the sensor.
   void push(const EventBatch& events);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
 #include "core/events.hpp"
 
@@ -39,7 +40,7 @@ struct ReadResult {
 
 // Reads everything, in batches of `batch` events (small batches exercise
 // the readers' resumption inside a chunk, a vector or a packet).
-inline ReadResult read_all(const std::string& path, const io::ReaderOptions& o = {}, std::size_t batch = 1 << 16) {
+inline ReadResult read_all(const std::string& path, const io::ReaderOptions& o = {}, std::size_t batch = kDefaultReadChunk) {
   auto r = io::open_events(path, o);
   ReadResult out;
   EventBatch b;

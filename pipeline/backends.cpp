@@ -1,0 +1,41 @@
+#include "pipeline/backends.hpp"
+
+#include <stdexcept>
+
+#include "reference/reference_backend.hpp"
+#ifdef PLTRACK_HAVE_OPENCL
+#include "host/opencl_backend.hpp"
+#endif
+
+namespace pltrack {
+
+BackendFactory::BackendFactory(BackendOptions options) : options_(std::move(options)) {}
+BackendFactory::~BackendFactory() = default;
+
+std::vector<std::string> BackendFactory::available() {
+  std::vector<std::string> names = {"reference"};
+#ifdef PLTRACK_HAVE_OPENCL
+  names.push_back("opencl");
+#endif
+  return names;
+}
+
+std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSize sensor, const Params& params) {
+  if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
+#ifdef PLTRACK_HAVE_OPENCL
+  if (name == "opencl") {
+    if (!opencl_runtime_) {
+      opencl::RuntimeOptions ro;
+      ro.device = options_.device;
+      ro.kernels_dir = options_.kernels_dir;
+      opencl_runtime_ = opencl::make_runtime(ro);
+    }
+    return std::make_unique<opencl::OpenClBackend>(opencl_runtime_, sensor, params);
+  }
+#endif
+  std::string list;
+  for (const std::string& n : available()) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown backend \"" + name + "\" (available: " + list + ")");
+}
+
+}  // namespace pltrack

@@ -1,0 +1,42 @@
+// The one place that builds backends by name, for the CLI, the tests and the
+// benchmarks alike. A factory keeps what is costly to set up (the OpenCL
+// runtime: platform, context, compiled kernels) for every backend it makes.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/events.hpp"
+#include "tracker/backend.hpp"
+#include "tracker/params.hpp"
+
+namespace pltrack {
+
+namespace opencl {
+class Runtime;
+}
+
+struct BackendOptions {
+  int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
+  std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
+};
+
+class BackendFactory {
+ public:
+  explicit BackendFactory(BackendOptions options = {});
+  ~BackendFactory();
+
+  // Throws std::invalid_argument for an unknown name, std::runtime_error if
+  // the backend cannot start (no OpenCL device, kernels that do not build).
+  std::unique_ptr<Backend> make(const std::string& name, SensorSize sensor, const Params& params);
+
+  // The names this build knows, in the order `--help` lists them.
+  static std::vector<std::string> available();
+
+ private:
+  BackendOptions options_;
+  std::shared_ptr<const opencl::Runtime> opencl_runtime_;
+};
+
+}  // namespace pltrack
