@@ -15,6 +15,10 @@ add_custom_command(
   VERBATIM)
 
 add_library(pltrack_opencl
+  cl_status.cpp
+  device_list.cpp
+  kernel_sources.cpp
+  program_cache.cpp
   runtime.cpp
   records.cpp
   filter_stage.cpp

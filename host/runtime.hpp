@@ -1,6 +1,7 @@
-// OpenCL device selection and program build, shared by every backend
-// instance that runs on the same device (one build per process; optionally a
-// per-device binary cache on disk).
+// The OpenCL device, context and built program, shared by every backend
+// instance that runs on the same device (one build per process; a per-device
+// binary cache on disk, host/program_cache.hpp). Device listing and
+// selection: host/device_list.hpp; kernel sources: host/kernel_sources.hpp.
 #pragma once
 
 #include <memory>
@@ -8,23 +9,10 @@
 #include <vector>
 
 #include "host/cl.hpp"
+#include "host/device_list.hpp"
+#include "host/kernel_sources.hpp"
 
 namespace pltrack::opencl {
-
-// Devices are numbered across platforms in the order the ICD loader reports
-// them (platform order, then device order): what --device N selects.
-struct DeviceEntry {
-  int index = 0;
-  int platform_index = 0;
-  cl::Platform platform;
-  cl::Device device;
-};
-
-std::vector<DeviceEntry> enumerate_devices();
-
-// A human-readable list of platforms and devices (pltrack devices); marks the
-// device that the default selection would pick.
-std::string describe_devices();
 
 struct RuntimeOptions {
   int device = -1;          // -1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else device 0
@@ -32,15 +20,18 @@ struct RuntimeOptions {
   bool disk_cache = true;   // per-device program binary cache ($PLTRACK_KERNEL_CACHE=0 turns it off)
 };
 
-// One kernel source file (name as in kernels/, text).
-struct KernelSource {
-  std::string name;
-  std::string text;
+// RuntimeOptions completed from the environment, which is read here and
+// nowhere else: PLTRACK_OPENCL_DEVICE (when device is -1),
+// PLTRACK_KERNELS_DIR (when kernels_dir is empty), PLTRACK_KERNEL_CACHE=0
+// (cache off), XDG_CACHE_HOME or HOME (where the cache lives).
+struct ResolvedRuntimeOptions {
+  int device = -1;
+  std::string device_origin = "--device";  // where the index came from, for error messages
+  std::string kernels_dir;
+  bool disk_cache = true;
+  std::string cache_dir;  // empty: no place for a cache
 };
-
-// The kernel sources in build order (shared_types.h first): from `dir`
-// when it is not empty, else the embedded copies.
-std::vector<KernelSource> kernel_sources(const std::string& dir);
+ResolvedRuntimeOptions resolve_runtime_options(const RuntimeOptions& options);
 
 class Runtime {
  public:
