@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "io/decompress.hpp"
-#include "io/file.hpp"
+#include "io/file_reader.hpp"
 #include "io/flatbuffer.hpp"
-#include "io/validator.hpp"
 
 namespace pltrack::io {
 namespace {
-
-std::string byte_at(std::uint64_t offset) { return "byte " + std::to_string(offset); }
 
 std::int64_t get_le_signed(const std::uint8_t* p, int bytes) {
   std::uint64_t v = 0;
@@ -96,13 +93,13 @@ std::optional<std::string> parse_streams(std::string_view xml, std::map<int, Str
   return std::nullopt;
 }
 
-class Aedat4Reader final : public EventReader {
+class Aedat4Reader final : public FileReader {
  public:
   Aedat4Reader(const std::string& path, const ReaderOptions& options)
-      : file_(path), validator_(path, SensorSize{}, options.drop_invalid) {
+      : FileReader(path, options, Format::Aedat4, SensorSize{}) {
     char magic[kAedat4MagicBytes];
     if (!file_.read_exact(magic, sizeof magic) || std::memcmp(magic, kAedat4Magic, kAedat4MagicBytes) != 0) {
-      validator_.fail("byte 0", "not an AEDAT 4.0 file (\"#!AER-DAT4.0\\r\\n\" expected)");
+      validator_.fail(byte_at(0), "not an AEDAT 4.0 file (\"#!AER-DAT4.0\\r\\n\" expected)");
     }
     std::uint8_t len_bytes[4];
     if (!file_.read_exact(len_bytes, 4)) validator_.fail(byte_at(kAedat4MagicBytes), "truncated IO header size");
@@ -150,9 +147,6 @@ class Aedat4Reader final : public EventReader {
     }
     return !out.empty();
   }
-  SensorSize sensor() const override { return validator_.sensor(); }
-  Format format() const override { return Format::Aedat4; }
-  const ReadCounts& counts() const override { return validator_.counts(); }
 
  private:
   void parse_io_header(const std::vector<std::uint8_t>& bytes, std::uint64_t at, const ReaderOptions& options) {
@@ -256,8 +250,6 @@ class Aedat4Reader final : public EventReader {
     elem_count_ = span->count;
   }
 
-  InputFile file_;
-  EventValidator validator_;
   Compression compression_ = Compression::None;
   std::int64_t data_table_ = -1;
   std::map<int, StreamInfo> streams_;

@@ -5,8 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/file.hpp"
-#include "io/validator.hpp"
+#include "io/file_reader.hpp"
 
 namespace pltrack::io {
 namespace {
@@ -22,26 +21,26 @@ std::uint64_t get_le(const unsigned char* p, int bytes) {
 
 constexpr std::size_t kChunkEvents = 1 << 16;
 
-class BinaryReader final : public EventReader {
+class BinaryReader final : public FileReader {
  public:
   BinaryReader(const std::string& path, const ReaderOptions& options)
-      : file_(path), validator_(path, SensorSize{}, options.drop_invalid) {
+      : FileReader(path, options, Format::Binary, SensorSize{}) {
     unsigned char h[kBinaryHeaderBytes];
     if (!file_.read_exact(h, sizeof h)) {
-      validator_.fail("byte " + std::to_string(file_.offset()), "truncated header (24 bytes expected)");
+      validator_.fail(byte_at(file_.offset()), "truncated header (24 bytes expected)");
     }
-    if (std::memcmp(h, kBinaryMagic, 8) != 0) validator_.fail("byte 0", "not a pltrack binary event file (bad magic)");
+    if (std::memcmp(h, kBinaryMagic, 8) != 0) validator_.fail(byte_at(0), "not a pltrack binary event file (bad magic)");
     SensorSize s{static_cast<int>(get_le(h + 8, 2)), static_cast<int>(get_le(h + 10, 2))};
     if (s.width < 1 || s.width > kBinaryMaxWidth || s.height < 1 || s.height > kBinaryMaxHeight) {
-      validator_.fail("byte 8", "bad sensor size " + std::to_string(s.width) + "x" + std::to_string(s.height));
+      validator_.fail(byte_at(8), "bad sensor size " + std::to_string(s.width) + "x" + std::to_string(s.height));
     }
-    if (get_le(h + 12, 4) != 0) validator_.fail("byte 12", "unknown flags");
+    if (get_le(h + 12, 4) != 0) validator_.fail(byte_at(12), "unknown flags");
     t_base_ = static_cast<Micros>(get_le(h + 16, 8));
-    if (t_base_ < -(Micros{1} << 60) || t_base_ > (Micros{1} << 60)) validator_.fail("byte 16", "t_base out of range");
+    if (t_base_ < -(Micros{1} << 60) || t_base_ > (Micros{1} << 60)) validator_.fail(byte_at(16), "t_base out of range");
     validator_.set_sensor(options.sensor.value_or(s));
     const std::uint64_t body = file_.size() - kBinaryHeaderBytes;
     if (file_.size() < kBinaryHeaderBytes || body % 8 != 0) {
-      validator_.fail("byte " + std::to_string(kBinaryHeaderBytes + body / 8 * 8),
+      validator_.fail(byte_at(kBinaryHeaderBytes + body / 8 * 8),
                       "truncated event record (file size is not 24 + 8 n bytes)");
     }
     buf_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(body, kChunkEvents * 8)));
@@ -59,27 +58,22 @@ class BinaryReader final : public EventReader {
       const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
       const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
       const auto p = static_cast<std::uint8_t>(w >> 63);
-      if (validator_.accept(t, x, y, [&] { return "byte " + std::to_string(record_offset); })) {
+      if (validator_.accept(t, x, y, [&] { return byte_at(record_offset); })) {
         out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
       }
     }
     return !out.empty();
   }
-  SensorSize sensor() const override { return validator_.sensor(); }
-  Format format() const override { return Format::Binary; }
-  const ReadCounts& counts() const override { return validator_.counts(); }
 
  private:
   bool refill() {
     const std::size_t got = file_.read(buf_.data(), buf_.size());
-    if (got % 8 != 0) validator_.fail("byte " + std::to_string(file_.offset() - got % 8), "truncated event record");
+    if (got % 8 != 0) validator_.fail(byte_at(file_.offset() - got % 8), "truncated event record");
     pos_ = 0;
     len_ = got;
     return got > 0;
   }
 
-  InputFile file_;
-  EventValidator validator_;
   Micros t_base_ = 0;
   std::vector<unsigned char> buf_;
   std::size_t pos_ = 0;

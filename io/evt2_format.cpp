@@ -2,24 +2,21 @@
 
 #include <cstdio>
 
-#include "io/file.hpp"
+#include "io/file_reader.hpp"
 #include "io/prophesee_header.hpp"
 #include "io/raw_words.hpp"
-#include "io/validator.hpp"
 
 namespace pltrack::io {
 namespace {
 
-std::string byte_at(std::uint64_t offset) { return "byte " + std::to_string(offset); }
-
 constexpr Micros kMaxEpoch = Micros{1} << 62;
 
-class Evt2Reader final : public EventReader {
+class Evt2Reader final : public FileReader {
  public:
   Evt2Reader(const std::string& path, const ReaderOptions& options)
-      : file_(path), validator_(path, SensorSize{}, options.drop_invalid) {
+      : FileReader(path, options, Format::Evt2, SensorSize{}) {
     const PropheseeHeader h = read_prophesee_header(file_);
-    if (h.format != Format::Evt2) validator_.fail("byte 0", "not an EVT 2.0 file (header says " + h.encoding + ")");
+    if (h.format != Format::Evt2) validator_.fail(byte_at(0), "not an EVT 2.0 file (header says " + h.encoding + ")");
     validator_.set_sensor(prophesee_sensor_size(h, options, path));
     words_.emplace(file_);
   }
@@ -72,13 +69,8 @@ class Evt2Reader final : public EventReader {
     }
     return !out.empty();
   }
-  SensorSize sensor() const override { return validator_.sensor(); }
-  Format format() const override { return Format::Evt2; }
-  const ReadCounts& counts() const override { return validator_.counts(); }
 
  private:
-  InputFile file_;
-  EventValidator validator_;
   std::optional<RawWordStream<std::uint32_t>> words_;
   bool have_time_ = false;
   std::uint64_t last_high_ = 0;

@@ -4,24 +4,21 @@
 #include <bit>
 #include <cstdio>
 
-#include "io/file.hpp"
+#include "io/file_reader.hpp"
 #include "io/prophesee_header.hpp"
 #include "io/raw_words.hpp"
-#include "io/validator.hpp"
 
 namespace pltrack::io {
 namespace {
 
-std::string byte_at(std::uint64_t offset) { return "byte " + std::to_string(offset); }
-
 constexpr Micros kMaxEpoch = Micros{1} << 62;
 
-class Evt3Reader final : public EventReader {
+class Evt3Reader final : public FileReader {
  public:
   Evt3Reader(const std::string& path, const ReaderOptions& options)
-      : file_(path), validator_(path, SensorSize{}, options.drop_invalid) {
+      : FileReader(path, options, Format::Evt3, SensorSize{}) {
     const PropheseeHeader h = read_prophesee_header(file_);
-    if (h.format != Format::Evt3) validator_.fail("byte 0", "not an EVT 3.0 file (header says " + h.encoding + ")");
+    if (h.format != Format::Evt3) validator_.fail(byte_at(0), "not an EVT 3.0 file (header says " + h.encoding + ")");
     validator_.set_sensor(prophesee_sensor_size(h, options, path));
     words_.emplace(file_);
   }
@@ -99,9 +96,6 @@ class Evt3Reader final : public EventReader {
     }
     return !out.empty();
   }
-  SensorSize sensor() const override { return validator_.sensor(); }
-  Format format() const override { return Format::Evt3; }
-  const ReadCounts& counts() const override { return validator_.counts(); }
 
  private:
   Micros t() const { return epoch_ + static_cast<Micros>((std::uint64_t{high_} << 12) | low_); }
@@ -127,8 +121,6 @@ class Evt3Reader final : public EventReader {
     }
   }
 
-  InputFile file_;
-  EventValidator validator_;
   std::optional<RawWordStream<std::uint16_t>> words_;
   bool have_time_ = false;
   bool have_y_ = false;

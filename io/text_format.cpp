@@ -5,8 +5,7 @@
 #include <cstring>
 #include <vector>
 
-#include "io/file.hpp"
-#include "io/validator.hpp"
+#include "io/file_reader.hpp"
 
 namespace pltrack::io {
 
@@ -66,10 +65,10 @@ std::string clip(std::string_view f) {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-class TextReader final : public EventReader {
+class TextReader final : public FileReader {
  public:
   TextReader(const std::string& path, const ReaderOptions& options)
-      : file_(path), validator_(path, options.sensor.value_or(SensorSize{}), options.drop_invalid) {
+      : FileReader(path, options, Format::Text, options.sensor.value_or(SensorSize{})) {
     // Small files get a small buffer; a line never spans more than kMaxLine.
     buf_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(file_.size(), kChunk)) + kMaxLine + 1);
   }
@@ -82,9 +81,6 @@ class TextReader final : public EventReader {
     }
     return !out.empty();
   }
-  SensorSize sensor() const override { return validator_.sensor(); }
-  Format format() const override { return Format::Text; }
-  const ReadCounts& counts() const override { return validator_.counts(); }
 
  private:
   // Hands out the next line (without '\n'), refilling the buffer as needed.
@@ -174,8 +170,6 @@ class TextReader final : public EventReader {
     return v;
   }
 
-  InputFile file_;
-  EventValidator validator_;
   std::vector<char> buf_;
   std::size_t begin_ = 0;
   std::size_t end_ = 0;

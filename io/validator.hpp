@@ -9,6 +9,9 @@
 
 namespace pltrack::io {
 
+// "byte 4096": the position of an error in a binary file.
+inline std::string byte_at(std::uint64_t offset) { return "byte " + std::to_string(offset); }
+
 // The checks every reader applies to every decoded event, in one place:
 // coordinates inside the sensor, time never going backwards. `position` is
 // a callable giving "line 12" or "byte 4096", only evaluated on failure.
