@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "io/input_error.hpp"
@@ -11,6 +12,8 @@
 namespace pltrack::io {
 
 InputFile::InputFile(const std::string& path) : path_(path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not an event file");
   f_ = std::fopen(path.c_str(), "rb");
   if (!f_) throw InputError(path + ": cannot open: " + std::strerror(errno));
   if (std::fseek(f_, 0, SEEK_END) == 0) {

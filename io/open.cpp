@@ -32,15 +32,16 @@ bool starts_with(const char* data, std::size_t n, std::string_view prefix) {
   return n >= prefix.size() && std::memcmp(data, prefix.data(), prefix.size()) == 0;
 }
 
+// Text if the first bytes are printable ASCII with line breaks: a text file
+// whose first line is malformed ("nan 1 1 1", "-0.5 1 1 1") then gets the
+// text reader's error naming that line, not "unknown format".
 bool looks_like_text(const char* data, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     const unsigned char c = static_cast<unsigned char>(data[i]);
     if (c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7f)) continue;
     return false;
   }
-  std::size_t i = 0;
-  while (i < n && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n')) ++i;
-  return i < n && (data[i] == '#' || data[i] == '.' || (data[i] >= '0' && data[i] <= '9'));
+  return true;
 }
 
 }  // namespace

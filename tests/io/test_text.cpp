@@ -100,6 +100,15 @@ TEST(TextReader, EmptyAndUnknownFiles) {
   write_bytes(d.file("garbage.dat"), std::string("\x01\x02\x03\xff garbage", 12));
   expect_read_error(d.file("garbage.dat"), {"byte 0", "unknown event file format"});
   expect_input_error([&] { read_all(d.file("missing.txt")); }, {d.file("missing.txt"), "cannot open"});
+  expect_input_error([&] { read_all(d.path().string()); }, {d.path().string(), "is a folder"});
+}
+
+TEST(TextReader, AMalformedFirstLineIsReportedAsThatLine) {
+  TempDir d;
+  for (const std::string first : {"nan 1 1 1", "-0.5 1 1 1", "x y z p", "0.1 1 1"}) {
+    write_bytes(d.file("bad.txt"), first + "\n0.2 1 1 1\n");
+    expect_read_error(d.file("bad.txt"), {"line 1"});
+  }
 }
 
 TEST(TextReader, DropInvalidCountsInsteadOfFailing) {
