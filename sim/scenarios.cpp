@@ -1,7 +1,6 @@
 #include "sim/scenarios.hpp"
 
 #include <cmath>
-#include <functional>
 #include <stdexcept>
 
 #include "sim/flight_plan.hpp"
@@ -131,6 +130,8 @@ MovePlan move_plan(const SimParams& p) {
 
 // Camera translation along `axis` by the planned position.
 void apply_moves(Scenario& s, const PlannedMoves& moves, Vec2 axis) {
+  s.scene.motion.tx = Curve();
+  s.scene.motion.ty = Curve();
   for (const auto& k : moves.position.keys()) {
     s.scene.motion.tx.add(k.t, axis.x * k.value, axis.x * k.slope);
     s.scene.motion.ty.add(k.t, axis.y * k.value, axis.y * k.slope);
@@ -138,28 +139,18 @@ void apply_moves(Scenario& s, const PlannedMoves& moves, Vec2 axis) {
   s.scene.motion.roll = moves.roll;
 }
 
-void reset_motion(Scenario& s) { s.scene.motion = CameraMotion{Curve(), Curve(), Curve(), Curve(), Curve()}; }
-
 // ---- powerline-flight
 void declare_powerline(SimParams& p) {
-  declare_common(p, 60);
   declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
   declare_moves(p, 80, 70, 0.5, 3);
 }
-Scenario build_powerline(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
-  Scenario s = common(p, sensor);
-  Rng rng(seed, Stream::Scene);
+void build_powerline(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   const Vec2 axis = add_parallel_lines(s, p, rng);
-  reset_motion(s);
   apply_moves(s, plan_moves(move_plan(p), rng), axis);
-  s.scene.motion.pan_x = Curve(0.0);
-  s.scene.motion.pan_y = Curve(0.0);
-  return s;
 }
 
 // ---- rope-yaw
 void declare_rope(SimParams& p) {
-  declare_common(p, 10);
   p.declare("angle_deg", 80, "image angle of the rope, deg");
   p.declare("width_px", 3.0, "rope width, px");
   p.declare("contrast", 0.55, "fraction of the sky's light the rope blocks");
@@ -169,9 +160,7 @@ void declare_rope(SimParams& p) {
   p.declare("swing_deg", 3, "rope swing (angle oscillation) amplitude, deg");
   p.declare("swing_hz", 0.4, "rope swing frequency, Hz");
 }
-Scenario build_rope(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
-  Scenario s = common(p, sensor);
-  Rng rng(seed, Stream::Scene);
+void build_rope(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   const double amp = p.get("amplitude_px"), f = p.get("frequency_hz"), jit = p.get("amplitude_jitter");
   require(amp > 0 && f > 0 && jit >= 0 && jit < 1, "amplitude_px > 0, frequency_hz > 0, 0 <= amplitude_jitter < 1");
   LineSpec l;
@@ -181,11 +170,11 @@ Scenario build_rope(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
   l.contrast = p.get("contrast");
   require(l.width_px > 0 && l.contrast >= 0 && l.contrast < 1, "width_px > 0, 0 <= contrast < 1");
   s.scene.lines.push_back(l);
-  reset_motion(s);
   // Yaw: the image shifts along x; extremes at every half period, where the
   // direction changes within a few tens of milliseconds.
   const double duration = p.get("duration_s");
   double t = 0, sign = 1;
+  s.scene.motion.pan_x = Curve();
   s.scene.motion.pan_x.add(0, 0, 2 * M_PI * f * amp);
   t = 0.25 / f;
   while (true) {
@@ -196,31 +185,26 @@ Scenario build_rope(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
   }
   const double swing = p.get("swing_deg") * kDeg, fs = p.get("swing_hz");
   require(fs > 0, "swing_hz > 0");
+  s.scene.motion.roll = Curve();
   for (double ts = 0; ts <= duration + 1 / fs; ts += 0.05) {
     const double w = 2 * M_PI * fs;
     s.scene.motion.roll.add(ts, swing * std::sin(w * ts), swing * w * std::cos(w * ts));
   }
-  s.scene.motion.tx = Curve(0.0);
-  s.scene.motion.ty = Curve(0.0);
-  s.scene.motion.pan_y = Curve(0.0);
-  return s;
 }
 
 // ---- parallel-pass
 void declare_parallel(SimParams& p) {
-  declare_common(p, 20);
   declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
   p.declare("cross_speed_px_s", 4, "image speed across the lines (the flight is almost parallel to them), px/s");
   p.declare("roll_deg", 1, "camera roll wobble amplitude, deg");
   p.declare("roll_period_s", 7, "camera roll wobble period, s");
 }
-Scenario build_parallel(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
-  Scenario s = common(p, sensor);
-  Rng rng(seed, Stream::Scene);
+void build_parallel(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   const Vec2 axis = add_parallel_lines(s, p, rng);
-  reset_motion(s);
   const double duration = p.get("duration_s"), v = p.get("cross_speed_px_s");
   // Constant drift across the lines (travel along them is invisible).
+  s.scene.motion.tx = Curve();
+  s.scene.motion.ty = Curve();
   s.scene.motion.tx.add(0, -axis.x * v * duration / 2, axis.x * v);
   s.scene.motion.ty.add(0, -axis.y * v * duration / 2, axis.y * v);
   s.scene.motion.tx.add(duration, axis.x * v * duration / 2, axis.x * v);
@@ -228,18 +212,15 @@ Scenario build_parallel(const SimParams& p, SensorSize sensor, std::uint64_t see
   const double roll = p.get("roll_deg") * kDeg, period = p.get("roll_period_s");
   require(period > 0, "roll_period_s > 0");
   const double phase = rng.uniform(0, 2 * M_PI);
+  s.scene.motion.roll = Curve();
   for (double ts = 0; ts <= duration + 0.1; ts += 0.05) {
     const double w = 2 * M_PI / period;
     s.scene.motion.roll.add(ts, roll * std::sin(w * ts + phase), roll * w * std::cos(w * ts + phase));
   }
-  s.scene.motion.pan_x = Curve(0.0);
-  s.scene.motion.pan_y = Curve(0.0);
-  return s;
 }
 
 // ---- texture-clutter
 void declare_texture(SimParams& p) {
-  declare_common(p, 10);
   declare_lines(p, 2, 70, 10, 1.0, 2.0, 0.5);
   declare_moves(p, 80, 60, 0.0, 2);
   p.declare("texture_rows", 0.55, "fraction of the image (from the bottom) that shows textured ground");
@@ -250,14 +231,9 @@ void declare_texture(SimParams& p) {
   p.declare("texture_parallax", 0.5, "parallax of the ground (smaller: farther than the lines)");
   p.declare("texture_offset", -0.7, "ground brightness relative to the sky, log units");
 }
-Scenario build_texture(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
-  Scenario s = common(p, sensor);
-  Rng rng(seed, Stream::Scene);
+void build_texture(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed) {
   const Vec2 axis = add_parallel_lines(s, p, rng);
-  reset_motion(s);
   apply_moves(s, plan_moves(move_plan(p), rng), axis);
-  s.scene.motion.pan_x = Curve(0.0);
-  s.scene.motion.pan_y = Curve(0.0);
   TextureSpec ts;
   ts.contrast = p.get("texture_contrast");
   ts.feature_px = p.get("texture_feature_px");
@@ -270,14 +246,12 @@ Scenario build_texture(const SimParams& p, SensorSize sensor, std::uint64_t seed
   require(p.get("texture_parallax") > 0, "texture_parallax > 0");
   s.scene.background.texture = std::make_shared<Texture>(ts, seed);
   s.scene.background.texture_parallax = p.get("texture_parallax");
-  s.scene.background.texture_row = static_cast<int>(std::lround(sensor.height * (1.0 - rows)));
+  s.scene.background.texture_row = static_cast<int>(std::lround(s.scene.sensor.height * (1.0 - rows)));
   s.scene.background.texture_offset = p.get("texture_offset");
-  return s;
 }
 
 // ---- dense-64
 void declare_dense(SimParams& p) {
-  declare_common(p, 5);
   p.declare("lines", 64, "number of line segments");
   p.declare("length_min_px", 80, "shortest segment, px (the tracker initialises lines of 70 px and more)");
   p.declare("length_max_px", 160, "longest segment, px");
@@ -288,9 +262,8 @@ void declare_dense(SimParams& p) {
   p.declare("range_px", 30, "camera wandering range, px");
   p.declare("roll_deg", 8, "camera roll wandering range, deg");
 }
-Scenario build_dense(const SimParams& p, SensorSize sensor, std::uint64_t seed) {
-  Scenario s = common(p, sensor);
-  Rng rng(seed, Stream::Scene);
+void build_dense(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
+  const SensorSize sensor = s.scene.sensor;
   const int n = p.get_int("lines");
   require(n >= 1 && n <= 100000, "1 <= lines <= 100000");
   const double lmin = p.get("length_min_px"), lmax = p.get("length_max_px");
@@ -306,34 +279,35 @@ Scenario build_dense(const SimParams& p, SensorSize sensor, std::uint64_t seed) 
     l.parallax = rng.uniform(0.8, 1.2);
     s.scene.lines.push_back(l);
   }
-  reset_motion(s);
   const double d = p.get("duration_s"), range = p.get("range_px"), speed = p.get("speed_px_s");
   s.scene.motion.tx = plan_wander(d, range, speed, rng);
   s.scene.motion.ty = plan_wander(d, range, speed, rng);
   const double roll = p.get("roll_deg") * kDeg;
   s.scene.motion.roll = roll > 0 ? plan_wander(d, roll, roll * speed / range, rng) : Curve(0.0);
-  s.scene.motion.pan_x = Curve(0.0);
-  s.scene.motion.pan_y = Curve(0.0);
-  return s;
 }
 
+// A scenario: its own parameters (after the common ones) and what it adds to
+// the common scene: lines, and the camera-motion curves it drives (the
+// others stay still). `build` draws from the scene random stream in a fixed
+// order, so a seed always gives the same scene.
 struct Entry {
   ScenarioInfo info;
-  std::function<void(SimParams&)> declare;
-  std::function<Scenario(const SimParams&, SensorSize, std::uint64_t)> build;
+  double default_duration_s;
+  void (*declare)(SimParams&);
+  void (*build)(Scenario&, const SimParams&, Rng&, std::uint64_t seed);
 };
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> e = {
       {{"powerline-flight", "3 near-parallel power lines across the frame; flight with moves, slow turns and pauses"},
-       declare_powerline, build_powerline},
-      {{"rope-yaw", "one rope, fast yaw oscillation: swift direction changes"}, declare_rope, build_rope},
-      {{"parallel-pass", "flight almost parallel to 3 lines: slow drift across them, few events"}, declare_parallel,
-       build_parallel},
-      {{"texture-clutter", "2 lines over moving textured ground with twigs: the spurious-line case"}, declare_texture,
-       build_texture},
-      {{"dense-64", "64 line segments (80-160 px), random angles, wandering camera: throughput and scaling"}, declare_dense,
-       build_dense},
+       60, declare_powerline, build_powerline},
+      {{"rope-yaw", "one rope, fast yaw oscillation: swift direction changes"}, 10, declare_rope, build_rope},
+      {{"parallel-pass", "flight almost parallel to 3 lines: slow drift across them, few events"}, 20,
+       declare_parallel, build_parallel},
+      {{"texture-clutter", "2 lines over moving textured ground with twigs: the spurious-line case"}, 10,
+       declare_texture, build_texture},
+      {{"dense-64", "64 line segments (80-160 px), random angles, wandering camera: throughput and scaling"}, 5,
+       declare_dense, build_dense},
   };
   return e;
 }
@@ -359,8 +333,10 @@ const std::vector<ScenarioInfo>& scenario_list() {
 }
 
 SimParams scenario_params(const std::string& scenario) {
+  const Entry& e = entry(scenario);
   SimParams p;
-  entry(scenario).declare(p);
+  declare_common(p, e.default_duration_s);
+  e.declare(p);
   return p;
 }
 
@@ -368,7 +344,12 @@ Scenario build_scenario(const std::string& scenario, const SimParams& params, Se
   if (sensor.width < 1 || sensor.height < 1 || sensor.width > 65535 || sensor.height > 65535) {
     throw std::invalid_argument("bad sensor size");
   }
-  return entry(scenario).build(params, sensor, seed);
+  const Entry& e = entry(scenario);
+  Scenario s = common(params, sensor);
+  s.scene.motion = CameraMotion{};  // still camera; the scenario drives its curves
+  Rng rng(seed, Stream::Scene);
+  e.build(s, params, rng, seed);
+  return s;
 }
 
 }  // namespace pltrack::sim
