@@ -14,7 +14,9 @@ add_library(pltrack_sim
   truth.cpp
   sim_run.cpp
   csv_table.cpp
+  eval_read.cpp
   evaluate.cpp
+  eval_report.cpp
 )
 target_include_directories(pltrack_sim PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_sim PUBLIC pltrack_core pltrack_io)

@@ -1,3 +1,6 @@
+// Evaluation, part 2 of 3: tracks matched one-to-one to the true lines at
+// every grid tick, and the figures that follow (reading: eval_read.cpp;
+// the report: eval_report.cpp).
 #include "sim/evaluate.hpp"
 
 #include <algorithm>
@@ -5,61 +8,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "io/input_error.hpp"
-#include "io/json.hpp"
-#include "sim/csv_table.hpp"
 #include "sim/vec2.hpp"
 
 namespace pltrack::sim {
-
-std::vector<TrackSample> read_tracks_csv(const std::string& path) {
-  CsvTable csv(path);
-  const std::size_t ct = csv.column("t_us"), ci = csv.column("id"), cx = csv.column("x"), cy = csv.column("y"),
-                    ca = csv.column("theta_rad");
-  const bool has_state = csv.has_column("state");
-  const std::size_t cs = has_state ? csv.column("state") : 0;
-  std::vector<TrackSample> out;
-  while (csv.next()) {
-    TrackSample s;
-    s.t = csv.integer(ct);
-    s.id = csv.integer(ci);
-    s.x = csv.number(cx);
-    s.y = csv.number(cy);
-    s.theta = csv.number(ca);
-    s.hibernated = has_state && csv.text(cs) == "HIBERNATED";
-    if (!out.empty() && s.t < out.back().t) {
-      throw io::InputError(path + ":" + std::to_string(csv.line_number()) + ": t_us goes backwards");
-    }
-    out.push_back(s);
-  }
-  return out;
-}
-
-std::vector<TruthRow> read_truth_csv(const std::string& path) {
-  CsvTable csv(path);
-  const std::size_t ct = csv.column("t_us"), cl = csv.column("line"), cx = csv.column("x"), cy = csv.column("y"),
-                    ca = csv.column("theta_rad"), cn = csv.column("length_px"), cv = csv.column("visible");
-  std::vector<TruthRow> out;
-  while (csv.next()) {
-    TruthRow r;
-    r.t = csv.integer(ct);
-    const std::int64_t line = csv.integer(cl);
-    if (line < 0 || line > 1000000) {
-      throw io::InputError(path + ":" + std::to_string(csv.line_number()) + ": line index out of range");
-    }
-    r.line = static_cast<int>(line);
-    r.x = csv.number(cx);
-    r.y = csv.number(cy);
-    r.theta = csv.number(ca);
-    r.length = csv.number(cn);
-    const std::int64_t v = csv.integer(cv);
-    if (v != 0 && v != 1) throw io::InputError(path + ":" + std::to_string(csv.line_number()) + ": visible must be 0 or 1");
-    r.visible = v == 1;
-    out.push_back(r);
-  }
-  if (out.empty()) throw io::InputError(path + ": no ground-truth rows");
-  return out;
-}
 
 namespace {
 
@@ -322,66 +273,6 @@ Quality evaluate(std::vector<TrackSample> tracks, const std::vector<TruthRow>& t
   q.ids_per_true_line = ratio(static_cast<double>(id_sum), static_cast<double>(q.true_lines));
   q.main_id_fraction = ratio(q.main_id_fraction, static_cast<double>(q.true_lines));
   return q;
-}
-
-std::string Quality::json(const EvalOptions& o) const {
-  io::JsonObject j;
-  j.add("mean_lifetime_s", mean_lifetime_s, 3)
-      .add("median_lifetime_s", median_lifetime_s, 3)
-      .add("ids_per_true_line", ids_per_true_line, 3)
-      .add("id_switches", id_switches)
-      .add("coverage", coverage, 4)
-      .add("spurious_fraction", spurious_fraction, 4)
-      .add("position_rmse_px", position_rmse_px, 3)
-      .add("angle_rmse_deg", angle_rmse_deg, 3)
-      .add("max_lifetime_s", max_lifetime_s, 3)
-      .add("ids", ids)
-      .add("true_ids", true_ids)
-      .add("mean_true_lifetime_s", mean_true_lifetime_s, 3)
-      .add("true_lines", true_lines)
-      .add("lines_with_one_id", lines_with_one_id)
-      .add("main_id_fraction", main_id_fraction, 4)
-      .add("coverage_moving", coverage_moving, 4)
-      .add("coverage_still", coverage_still, 4)
-      .add("moving_pairs", moving_pairs)
-      .add("still_pairs", still_pairs)
-      .add("duplicate_fraction", duplicate_fraction, 4)
-      .add("eval_ticks", eval_ticks)
-      .add("visible_pairs", visible_pairs)
-      .add("covered_pairs", covered_pairs)
-      .add("track_rows", track_rows)
-      .add("evaluated_rows", evaluated_rows)
-      .add("matched_rows", matched_rows)
-      .add("spurious_rows", spurious_rows)
-      .add("duplicate_rows", duplicate_rows)
-      .add("off_grid_rows", off_grid_rows)
-      .add("hibernated_rows", hibernated_rows)
-      .add("spurious_hibernated_rows", spurious_hibernated_rows);
-  std::string arr = "[";
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const LineQuality& l = lines[i];
-    io::JsonObject lj;
-    lj.add("line", l.line)
-        .add("visible_ticks", l.visible_ticks)
-        .add("covered_ticks", l.covered_ticks)
-        .add("coverage", l.visible_ticks ? static_cast<double>(l.covered_ticks) / static_cast<double>(l.visible_ticks) : 0.0, 4)
-        .add("ids", l.ids)
-        .add("switches", l.switches)
-        .add("main_id_fraction", l.main_id_fraction, 4)
-        .add("position_rmse_px", l.position_rmse_px, 3)
-        .add("angle_rmse_deg", l.angle_rmse_deg, 3);
-    arr += (i ? ", " : "") + lj.str();
-  }
-  arr += "]";
-  j.raw("lines", arr);
-  io::JsonObject oj;
-  oj.add("max_angle_deg", o.max_angle_deg, 3)
-      .add("max_distance_px", o.max_distance_px, 3)
-      .add("along_margin_px", o.along_margin_px, 3)
-      .add("interval_us", static_cast<std::int64_t>(o.interval_us))
-      .add("still_speed_px_s", o.still_speed_px_s, 3);
-  j.raw("options", oj.str());
-  return j.str();
 }
 
 }  // namespace pltrack::sim
