@@ -1,6 +1,6 @@
 // Turning kernel results into the MatchVerdict of one filtered event: sure
 // kernel verdicts are taken as they are, borderline ones and overflowed lists
-// are decided by the reference double functions (reference/match.hpp), and
+// are decided by the reference double functions (tracker/match.hpp), and
 // objects no kernel result covers are tested on the host. A pure helper, so
 // that tests can check it against the reference loop directly.
 #pragma once
