@@ -16,7 +16,7 @@ int cmd_convert(Args& args) {
   const std::string& out = paths[1];
   Progress progress(in, quiet);
   const io::ConvertResult r =
-      io::convert_events(in, out, options, 1 << 16, [&](std::uint64_t events) { progress.update(events); });
+      io::convert_events(in, out, options, kDefaultReadChunk, [&](std::uint64_t events) { progress.update(events); });
   progress.done();
   if (!quiet) {
     const io::ReadCounts& c = r.counts;

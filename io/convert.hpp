@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
 
 namespace pltrack::io {
@@ -23,7 +24,7 @@ struct ConvertResult {
 // file there untouched.
 // `progress`, if set, is called after every batch with the events written so far.
 ConvertResult convert_events(const std::string& in, const std::string& out, const ReaderOptions& options = {},
-                             std::size_t batch = 1 << 16,
+                             std::size_t batch = kDefaultReadChunk,
                              const std::function<void(std::uint64_t events)>& progress = {});
 
 }  // namespace pltrack::io

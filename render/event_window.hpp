@@ -8,6 +8,7 @@
 #include <deque>
 #include <optional>
 
+#include "core/batching.hpp"
 #include "core/events.hpp"
 #include "io/reader.hpp"
 
@@ -15,7 +16,7 @@ namespace pltrack::render {
 
 class EventWindow {
  public:
-  EventWindow(io::EventReader& reader, Micros window_us, std::size_t read_batch = 1 << 16);
+  EventWindow(io::EventReader& reader, Micros window_us, std::size_t read_batch = kDefaultReadChunk);
 
   // Time of the stream's first event (reads the first batch); nothing if empty.
   std::optional<Micros> first_time();
