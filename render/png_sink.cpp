@@ -19,8 +19,10 @@ void append_bytes(png_structp png, png_bytep data, png_size_t n) {
 
 void no_flush(png_structp) {}
 
-// libpng reports errors by longjmp unless its error function throws; a C++
-// exception through libpng's C frames is what its manual allows for C++.
+// libpng's default error path is longjmp, which would skip C++ destructors;
+// throwing instead unwinds through libpng's C frames, which the x86-64 ABI's
+// unwind tables (on by default in Debian's build) allow. Writing a valid
+// image from memory can only fail for lack of memory.
 [[noreturn]] void png_fail(png_structp, png_const_charp msg) { throw std::runtime_error(std::string("libpng: ") + msg); }
 
 struct PngWriteStruct {
