@@ -51,6 +51,8 @@ int cmd_render(Args& args) {
   const bool quiet = args.flag("--quiet");
   o.input = args.positionals(1, 1)[0];
   if (o.out_path.empty()) throw UsageError("--out is required (.mp4, .gif, .png or a folder)");
+  // Frames are files (a folder, a video): "-" would silently become a folder named "-".
+  if (o.out_path == "-") throw UsageError("--out - (standard output) is not supported: give .mp4, .gif, .png or a folder");
   Progress progress(o.input, quiet);
   o.progress = [&](std::uint64_t events, double fraction) { progress.update(events, fraction); };
 

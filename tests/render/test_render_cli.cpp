@@ -211,6 +211,7 @@ TEST_F(RenderCli, BadArgumentsAndInputsFailClearly) {
   EXPECT_EQ(run_cli("render " + inputs(), tmp).code, 2);  // no --out
   EXPECT_EQ(run_cli("render " + inputs() + " --scale 0" + out, tmp).code, 2);
   EXPECT_EQ(run_cli("render " + inputs() + " --fps x" + out, tmp).code, 2);
+  EXPECT_EQ(run_cli("render " + inputs() + " --out -", tmp).code, 2);
   EXPECT_EQ(run_cli("render " + inputs() + " --from 1 --to 0.5" + out, tmp).code, 1);
   const CliResult missing = run_cli("render " + shell_quote(tmp.file("none.bin")) + out, tmp);
   EXPECT_EQ(missing.code, 1);
