@@ -4,5 +4,6 @@ pltrack_add_test(test_render
     test_image.cpp
     test_frame.cpp
     test_line_rows.cpp
+    test_event_window.cpp
     test_render_cli.cpp
   LIBS pltrack_render pltrack_sim PNG::PNG)
