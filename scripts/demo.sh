@@ -2,7 +2,8 @@
 # The README's main command. Installs the dependencies, builds, simulates a
 # 60 s power-line inspection flight (DAVIS346, with ground truth), tracks it
 # with and without hibernation, evaluates both against the ground truth,
-# and prints the figures and the output paths (under out/demo/).
+# draws a frame, a 10 s video and the lifetime chart, and prints the
+# figures and the output paths (under out/demo/).
 #
 #   scripts/demo.sh                 # seed 1
 #   SEED=4 scripts/demo.sh          # another flight
@@ -30,6 +31,12 @@ for mode in hibernation no-hibernation; do
   "$P" evaluate --tracks "$OUT/tracks-$mode.csv" --truth "$OUT/truth.csv" --summary "$OUT/quality-$mode.json" >/dev/null
 done
 
+echo "== pictures: a frame, the first 10 s as video, the lifetime chart"
+"$P" render "$OUT/flight.bin" --tracks "$OUT/tracks-hibernation.csv" --truth "$OUT/truth.csv" --at 5 \
+  --out "$OUT/frame-5s.png" --quiet
+"$P" render "$OUT/flight.bin" --tracks "$OUT/tracks-hibernation.csv" --to 10 --out "$OUT/flight-10s.mp4" --quiet
+/usr/bin/python3 tools/plot.py tracks "$OUT/tracks-hibernation.csv" --out "$OUT/lifetimes.png" >/dev/null
+
 jget() { grep -o "\"$2\": [-0-9.a-z]*" "$1" | head -1 | sed 's/.*: //'; }
 on="$OUT/quality-hibernation.json"
 off="$OUT/quality-no-hibernation.json"
@@ -48,6 +55,7 @@ echo
 echo "outputs:"
 echo "  events        $OUT/flight.bin  ($(jget "$OUT/simulation.json" events) events; pltrack info $OUT/flight.bin)"
 echo "  ground truth  $OUT/truth.csv"
+echo "  pictures      $OUT/frame-5s.png, $OUT/flight-10s.mp4 (pltrack render), $OUT/lifetimes.png (tools/plot.py)"
 for mode in hibernation no-hibernation; do
   echo "  $mode: tracks $OUT/tracks-$mode.csv, tracker summary $OUT/track-$mode.json, quality $OUT/quality-$mode.json"
 done
