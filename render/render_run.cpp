@@ -23,7 +23,7 @@ void check(const RenderOptions& o) {
   if (o.out_path.empty()) throw std::invalid_argument("no output given");
 }
 
-// Frame k's time: start + k / fps, from integers so long runs do not drift.
+// Frame k's time: start + k / fps, from k itself (not a sum of rounded periods), so long runs do not drift.
 Micros frame_time(Micros start, std::uint64_t k, double fps) {
   return start + static_cast<Micros>(std::llround(static_cast<double>(k) * 1e6 / fps));
 }
@@ -40,13 +40,14 @@ RenderResult render_file(const RenderOptions& o) {
   if (!o.tracks_path.empty()) tracks = std::make_unique<LineRowSource>(o.tracks_path, LineRowSource::Kind::Tracks);
   if (!o.truth_path.empty()) truth = std::make_unique<LineRowSource>(o.truth_path, LineRowSource::Kind::Truth);
   FrameBuilder frame(sensor, o.scale);
+  const std::optional<Micros> first = events.first_time();
+  if (!first) throw io::InputError(o.input + ": no events");
+  // Opened once the input is known good: a bad input creates no output folder.
   auto sink = open_sink(o.out_path, o.fps);
 
   RenderResult result;
   result.width = frame.image().width();
   result.height = frame.image().height();
-  const std::optional<Micros> first = events.first_time();
-  if (!first) throw io::InputError(o.input + ": no events");
   const Micros start = *first + (o.from_s ? to_us(*o.from_s) : window);
   // No --to: no end but the stream's (a plain value, not an optional: GCC 12 misjudges those as uninitialized).
   const Micros end = o.to_s ? *first + to_us(*o.to_s) : std::numeric_limits<Micros>::max();
