@@ -7,6 +7,7 @@ add_executable(pltrack
   cmd_evaluate.cpp
   cmd_devices.cpp
   cmd_render.cpp
+  cmd_plot.cpp
   progress.cpp
   help.cpp
 )

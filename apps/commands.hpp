@@ -14,6 +14,7 @@ int cmd_evaluate(Args& args);
 int cmd_convert(Args& args);
 int cmd_devices(Args& args);
 int cmd_render(Args& args);
+int cmd_plot(Args& args);
 
 struct Command {
   const char* name;

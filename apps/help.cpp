@@ -73,6 +73,11 @@ constexpr Entry kOptions[] = {
      "  --scale K            image pixels per sensor pixel, 1..16 (default: 2)\n"
      "  --hold MS            a tracks row is drawn this long after its time (default: 20, the check interval)\n"
      "  --quiet              no progress line and no report on stderr\n"},
+    {"plot",
+     "  --out PLOT.png       the chart (required)\n"
+     "  --kind K             tracks, evaluate or bench (default: from the input: a tracks CSV, evaluate's\n"
+     "                       JSON, else a benchmark table)\n"
+     "  --column C           bench: the value column (default: real_time, or the first numeric column)\n"},
 };
 
 }  // namespace

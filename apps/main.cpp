@@ -34,6 +34,8 @@ const Command kCommands[] = {
                "[--window 20 (ms)] [--from S] [--to S] [--at S] [--scale 2] [--hold 20 (ms)] [--sensor S] "
                "[--drop-invalid] [--quiet]",
      "draw events with tracked lines (active red, hibernated yellow, initializing grey) as video, GIF or PNGs", cmd_render},
+    {"plot", "pltrack plot TRACKS.csv|QUALITY.json|BENCH --out PLOT.png [--kind tracks|evaluate|bench] [--column C]",
+     "charts: lifetimes by state and their histogram, coverage per true line, benchmark bars (tools/plot.py)", cmd_plot},
 };
 
 void print_help() {

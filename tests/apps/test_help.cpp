@@ -36,6 +36,7 @@ TEST(Help, EveryCommandListsEveryOptionItReads) {
   const std::pair<const char*, const char*> commands[] = {
       {"info", "cmd_info.cpp"},         {"track", "cmd_track.cpp"},    {"simulate", "cmd_simulate.cpp"},
       {"evaluate", "cmd_evaluate.cpp"}, {"convert", "cmd_convert.cpp"}, {"render", "cmd_render.cpp"},
+      {"plot", "cmd_plot.cpp"},
   };
   for (const auto& [command, file] : commands) {
     const CliResult r = run_cli(std::string(command) + " --help", tmp);
@@ -61,7 +62,7 @@ TEST(Help, VersionAndTopLevelHelp) {
   EXPECT_TRUE(std::regex_match(v.out, std::regex("pltrack [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << v.out;
   const CliResult h = run_cli("--help", tmp);
   EXPECT_EQ(h.code, 0);
-  for (const char* c : {"info", "track", "params", "simulate", "evaluate", "convert", "devices", "render"}) {
+  for (const char* c : {"info", "track", "params", "simulate", "evaluate", "convert", "devices", "render", "plot"}) {
     EXPECT_NE(h.out.find(std::string("  ") + c + " "), std::string::npos) << c;
   }
 }

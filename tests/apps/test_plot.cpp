@@ -42,6 +42,15 @@ TEST(Plot, TracksEvaluateAndBenchCharts) {
     EXPECT_EQ(d.width, cases[i].width) << outs[i];
     EXPECT_NEAR(d.height, cases[i].height, 1) << outs[i];
   }
+  // pltrack plot picks the chart from the input.
+  for (const auto& [input, width] : {std::pair{tracks, 1080}, std::pair{q, 990}}) {
+    const CliResult r = run_cli("plot " + shell_quote(input) + " --out " + shell_quote(tmp.file("p.png")), tmp);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const render::test::Decoded d = render::test::decode_png(read_file(tmp.file("p.png")));
+    ASSERT_TRUE(d.ok) << d.error;
+    EXPECT_EQ(d.width, width) << input;
+  }
+  EXPECT_EQ(run_cli("plot " + shell_quote(tracks), tmp).code, 2);  // no --out
   write_file(tmp.file("empty.csv"), "t_us,id,state,x,y,theta_rad,length_px\n");
   const ShellResult empty = plot("tracks " + shell_quote(tmp.file("empty.csv")) + " --out " + shell_quote(tmp.file("e.png")));
   EXPECT_NE(empty.code, 0);
