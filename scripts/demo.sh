@@ -35,7 +35,7 @@ echo "== pictures: a frame, the first 10 s as video, the lifetime chart"
 "$P" render "$OUT/flight.bin" --tracks "$OUT/tracks-hibernation.csv" --truth "$OUT/truth.csv" --at 5 \
   --out "$OUT/frame-5s.png" --quiet
 "$P" render "$OUT/flight.bin" --tracks "$OUT/tracks-hibernation.csv" --to 10 --out "$OUT/flight-10s.mp4" --quiet
-/usr/bin/python3 tools/plot.py tracks "$OUT/tracks-hibernation.csv" --out "$OUT/lifetimes.png" >/dev/null
+"$P" plot "$OUT/tracks-hibernation.csv" --out "$OUT/lifetimes.png" >/dev/null
 
 jget() { grep -o "\"$2\": [-0-9.a-z]*" "$1" | head -1 | sed 's/.*: //'; }
 on="$OUT/quality-hibernation.json"
@@ -55,7 +55,7 @@ echo
 echo "outputs:"
 echo "  events        $OUT/flight.bin  ($(jget "$OUT/simulation.json" events) events; pltrack info $OUT/flight.bin)"
 echo "  ground truth  $OUT/truth.csv"
-echo "  pictures      $OUT/frame-5s.png, $OUT/flight-10s.mp4 (pltrack render), $OUT/lifetimes.png (tools/plot.py)"
+echo "  pictures      $OUT/frame-5s.png, $OUT/flight-10s.mp4 (pltrack render), $OUT/lifetimes.png (pltrack plot)"
 for mode in hibernation no-hibernation; do
   echo "  $mode: tracks $OUT/tracks-$mode.csv, tracker summary $OUT/track-$mode.json, quality $OUT/quality-$mode.json"
 done
