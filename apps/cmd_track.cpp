@@ -75,7 +75,10 @@ int cmd_track(Args& args) {
 int cmd_params(Args& args) {
   const Params p = take_params(args);
   args.positionals(0, 0);
-  for (const ParamInfo& i : list_params(p)) std::printf("%-26s %-10s %s\n", i.name.c_str(), i.value.c_str(), i.help.c_str());
+  for (const ParamInfo& i : list_params(p)) {
+    std::printf("%-26s %-10s %s%s%s%s\n", i.name.c_str(), i.value.c_str(), i.help.c_str(), i.range.empty() ? "" : " [",
+                i.range.c_str(), i.range.empty() ? "" : "]");
+  }
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "tracker/params.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 #include <variant>
@@ -10,54 +11,78 @@ namespace {
 
 using Member = std::variant<Micros Params::*, int Params::*, double Params::*, bool Params::*>;
 
+// The values a parameter accepts: lo..hi, lo excluded when lo_open.
+struct Range {
+  double lo = -1e300, hi = 1e300;
+  bool lo_open = false;
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  std::string text() const;
+};
+
+constexpr Range kAny{};
+constexpr Range kTime{0, 1e12};            // us: up to 11 days, far from overflowing Micros
+constexpr Range kLength{0, 1e6};           // px, >= 0
+constexpr Range kPositive{0, 1e6, true};   // px or a factor, > 0
+constexpr Range kAngle{0, 90};             // deg, undirected
+
 struct Entry {
   const char* name;
   Member member;
   const char* help;
+  Range range = kAny;
 };
+
+std::string Range::text() const {
+  auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  return (lo_open ? "> " : "") + num(lo) + (lo_open ? ", <= " : "..") + num(hi);
+}
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
-      {"refractory_same_us", &Params::refractory_same_us, "reject an event this soon after one of the same polarity at its pixel"},
-      {"refractory_opposite_us", &Params::refractory_opposite_us, "... after one of the opposite polarity"},
-      {"neighbourhood_size", &Params::neighbourhood_size, "side of the neighbourhood window (odd, px)"},
-      {"neighbourhood_max_age_us", &Params::neighbourhood_max_age_us, "a neighbour counts if its last event is at most this old"},
-      {"neighbourhood_min_count", &Params::neighbourhood_min_count, "neighbours needed to pass the filter"},
-      {"chain_max_age_us", &Params::chain_max_age_us, "unassigned events at most this old can join a chain"},
-      {"chain_max_events", &Params::chain_max_events, "chain growth stops at this many events"},
-      {"chain_min_events", &Params::chain_min_events, "a chain needs this many events to become a cluster"},
-      {"chain_fit_tolerance_px", &Params::chain_fit_tolerance_px, "every chain event within this distance of its line fit"},
-      {"cluster_add_distance_px", &Params::cluster_add_distance_px, "max distance of an event to a cluster's line"},
-      {"cluster_midpoint_factor", &Params::cluster_midpoint_factor, "max distance to the centroid, in cluster lengths"},
-      {"cluster_merge_angle_deg", &Params::cluster_merge_angle_deg, "clusters matched by one event merge below this angle"},
-      {"cluster_cleanup_age_us", &Params::cluster_cleanup_age_us, "cluster events older than this are dropped at checks"},
-      {"cluster_deletion_age_us", &Params::cluster_deletion_age_us, "a cluster whose newest event is older is deleted"},
-      {"cluster_min_events", &Params::cluster_min_events, "a cluster with fewer events is deleted at checks"},
-      {"promotion_eigenvalue", &Params::promotion_eigenvalue, "promotion needs the smallest (x,y,t_ms) eigenvalue below this"},
-      {"promotion_min_events", &Params::promotion_min_events, "promotion is tried once a cluster holds more events"},
-      {"promotion_min_length_px", &Params::promotion_min_length_px, "promotion waits until the cluster is this long"},
-      {"line_add_distance_px", &Params::line_add_distance_px, "max distance of an event to a line"},
-      {"line_reach_px", &Params::line_reach_px, "a line accepts events up to half its length plus this from its midpoint"},
-      {"init_period_us", &Params::init_period_us, "initialization period of a new line"},
-      {"init_min_length_px", &Params::init_min_length_px, "connected length needed to become ACTIVE"},
-      {"bin_px", &Params::bin_px, "bin size of the connected-length and trim projections"},
-      {"init_max_empty_bins", &Params::init_max_empty_bins, "empty bins a connected run may bridge during initialization"},
-      {"line_merge_angle_deg", &Params::line_merge_angle_deg, "lines merge below this angle ..."},
-      {"line_merge_distance_px", &Params::line_merge_distance_px, "... and this distance of B's midpoint to A's line"},
-      {"line_merge_gap_px", &Params::line_merge_gap_px, "... overlapping, or their events end to end with a gap up to this (spec: overlap only)"},
-      {"hibernation", &Params::hibernation, "enable hibernation (false: the Everding-style baseline)"},
-      {"hibernation_density", &Params::hibernation_density, "events per px within the window below which a line hibernates"},
-      {"hibernation_window_us", &Params::hibernation_window_us, "age window of the hibernation density"},
-      {"max_hibernation_us", &Params::max_hibernation_us, "a line hibernated longer is deleted"},
-      {"line_cleanup_age_us", &Params::line_cleanup_age_us, "events of ACTIVE/INITIALIZING lines older than this are dropped"},
-      {"line_deletion_age_us", &Params::line_deletion_age_us, "an ACTIVE line without a new event for this long is deleted"},
-      {"line_min_length_px", &Params::line_min_length_px, "an ACTIVE line shorter than this is deleted"},
-      {"trim_gap_px", &Params::trim_gap_px, "ACTIVE lines are cut at gaps longer than this"},
-      {"degenerate_normal_xy", &Params::degenerate_normal_xy, "a line fit with n_x^2+n_y^2 below this is degenerate"},
-      {"refit_interval_us", &Params::refit_interval_us, "geometry refresh grid"},
-      {"check_interval_us", &Params::check_interval_us, "periodic check grid (a multiple of the refit interval)"},
-      {"flush_final_check", &Params::flush_final_check, "run one more check tick after the last event"},
-      {"output_initializing", &Params::output_initializing, "also write INITIALIZING lines to the tracks (id -1)"},
+      {"refractory_same_us", &Params::refractory_same_us, "reject an event this soon after one of the same polarity at its pixel", kTime},
+      {"refractory_opposite_us", &Params::refractory_opposite_us, "... after one of the opposite polarity", kTime},
+      {"neighbourhood_size", &Params::neighbourhood_size, "side of the neighbourhood window (odd, px)", {1, 31}},
+      {"neighbourhood_max_age_us", &Params::neighbourhood_max_age_us, "a neighbour counts if its last event is at most this old", kTime},
+      {"neighbourhood_min_count", &Params::neighbourhood_min_count, "neighbours needed to pass the filter", {0, 960}},
+      {"chain_max_age_us", &Params::chain_max_age_us, "unassigned events at most this old can join a chain", kTime},
+      {"chain_max_events", &Params::chain_max_events, "chain growth stops at this many events", {2, 1000}},
+      {"chain_min_events", &Params::chain_min_events, "a chain needs this many events to become a cluster", {2, 1000}},
+      {"chain_fit_tolerance_px", &Params::chain_fit_tolerance_px, "every chain event within this distance of its line fit", kLength},
+      {"cluster_add_distance_px", &Params::cluster_add_distance_px, "max distance of an event to a cluster's line", kPositive},
+      {"cluster_midpoint_factor", &Params::cluster_midpoint_factor, "max distance to the centroid, in cluster lengths", kPositive},
+      {"cluster_merge_angle_deg", &Params::cluster_merge_angle_deg, "clusters matched by one event merge below this angle", kAngle},
+      {"cluster_cleanup_age_us", &Params::cluster_cleanup_age_us, "cluster events older than this are dropped at checks", kTime},
+      {"cluster_deletion_age_us", &Params::cluster_deletion_age_us, "a cluster whose newest event is older is deleted", kTime},
+      {"cluster_min_events", &Params::cluster_min_events, "a cluster with fewer events is deleted at checks", {1, 1e9}},
+      {"promotion_eigenvalue", &Params::promotion_eigenvalue, "promotion needs the smallest (x,y,t_ms) eigenvalue below this", kPositive},
+      {"promotion_min_events", &Params::promotion_min_events, "promotion is tried once a cluster holds more events", {2, 1e9}},
+      {"promotion_min_length_px", &Params::promotion_min_length_px, "promotion waits until the cluster is this long", kLength},
+      {"line_add_distance_px", &Params::line_add_distance_px, "max distance of an event to a line", kPositive},
+      {"line_reach_px", &Params::line_reach_px, "a line accepts events up to half its length plus this from its midpoint", kLength},
+      {"init_period_us", &Params::init_period_us, "initialization period of a new line", kTime},
+      {"init_min_length_px", &Params::init_min_length_px, "connected length needed to become ACTIVE", kLength},
+      {"bin_px", &Params::bin_px, "bin size of the connected-length and trim projections", {0, 1e4, true}},
+      {"init_max_empty_bins", &Params::init_max_empty_bins, "empty bins a connected run may bridge during initialization", {0, 1e6}},
+      {"line_merge_angle_deg", &Params::line_merge_angle_deg, "lines merge below this angle ...", kAngle},
+      {"line_merge_distance_px", &Params::line_merge_distance_px, "... and this distance of B's midpoint to A's line", kLength},
+      {"line_merge_gap_px", &Params::line_merge_gap_px, "... overlapping, or their events end to end with a gap up to this (spec: overlap only)", kLength},
+      {"hibernation", &Params::hibernation, "enable hibernation (false: the Everding-style baseline)", kAny},
+      {"hibernation_density", &Params::hibernation_density, "events per px within the window below which a line hibernates", {0, 1e6}},
+      {"hibernation_window_us", &Params::hibernation_window_us, "age window of the hibernation density", kTime},
+      {"max_hibernation_us", &Params::max_hibernation_us, "a line hibernated longer is deleted", kTime},
+      {"line_cleanup_age_us", &Params::line_cleanup_age_us, "events of ACTIVE/INITIALIZING lines older than this are dropped", kTime},
+      {"line_deletion_age_us", &Params::line_deletion_age_us, "an ACTIVE line without a new event for this long is deleted", kTime},
+      {"line_min_length_px", &Params::line_min_length_px, "an ACTIVE line shorter than this is deleted", kLength},
+      {"trim_gap_px", &Params::trim_gap_px, "ACTIVE lines are cut at gaps longer than this", kLength},
+      {"degenerate_normal_xy", &Params::degenerate_normal_xy, "a line fit with n_x^2+n_y^2 below this is degenerate", {0, 1}},
+      {"refit_interval_us", &Params::refit_interval_us, "geometry refresh grid", {0, 1e12, true}},
+      {"check_interval_us", &Params::check_interval_us, "periodic check grid (a multiple of the refit interval)", {0, 1e12, true}},
+      {"flush_final_check", &Params::flush_final_check, "run one more check tick after the last event", kAny},
+      {"output_initializing", &Params::output_initializing, "also write INITIALIZING lines to the tracks (id -1)", kAny},
   };
   return table;
 }
@@ -130,30 +155,29 @@ void set_param(Params& p, std::string_view name, std::string_view value) {
 
 std::vector<ParamInfo> list_params(const Params& p) {
   std::vector<ParamInfo> out;
-  for (const auto& e : entries()) out.push_back({e.name, value_text(p, e.member), e.help});
+  for (const auto& e : entries()) {
+    out.push_back({e.name, value_text(p, e.member), e.help, e.range.contains(-1e300) ? "" : e.range.text()});
+  }
   return out;
 }
 
 void Params::validate() const {
+  for (const Entry& e : entries()) {
+    const double v = std::visit([&](auto member) { return static_cast<double>(this->*member); }, e.member);
+    if (!e.range.contains(v)) {
+      throw std::invalid_argument(std::string("invalid parameters: ") + e.name + " = " + value_text(*this, e.member) +
+                                  " is outside its range " + e.range.text());
+    }
+  }
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("invalid parameters: ") + what);
   };
-  require(refractory_same_us >= 0 && refractory_opposite_us >= 0, "refractory times must be >= 0");
-  require(neighbourhood_size >= 1 && neighbourhood_size % 2 == 1 && neighbourhood_size <= 31,
-          "neighbourhood_size must be odd, 1..31");
-  require(neighbourhood_max_age_us >= 0, "neighbourhood_max_age_us must be >= 0");
-  require(chain_max_events >= 2 && chain_max_events <= 1000, "chain_max_events must be 2..1000");
-  require(chain_min_events >= 2 && chain_min_events <= chain_max_events, "chain_min_events must be 2..chain_max_events");
-  require(cluster_min_events >= 1, "cluster_min_events must be >= 1");
-  require(promotion_min_events >= 2, "promotion_min_events must be >= 2");
-  require(bin_px > 0, "bin_px must be > 0");
-  require(init_max_empty_bins >= 0, "init_max_empty_bins must be >= 0");
-  require(trim_gap_px >= 0, "trim_gap_px must be >= 0");
-  require(line_merge_gap_px >= 0, "line_merge_gap_px must be >= 0");
-  require(line_merge_angle_deg >= 0 && line_merge_angle_deg <= 90, "line_merge_angle_deg must be 0..90");
-  require(cluster_merge_angle_deg >= 0 && cluster_merge_angle_deg <= 90, "cluster_merge_angle_deg must be 0..90");
-  require(refit_interval_us > 0, "refit_interval_us must be > 0");
-  require(check_interval_us > 0 && check_interval_us % refit_interval_us == 0,
+  // Rules between parameters (each one's own range is in the table).
+  require(neighbourhood_size % 2 == 1, "neighbourhood_size must be odd");
+  require(neighbourhood_min_count <= neighbourhood_size * neighbourhood_size - 1,
+          "neighbourhood_min_count must be at most the number of neighbours (neighbourhood_size^2 - 1)");
+  require(chain_min_events <= chain_max_events, "chain_min_events must be <= chain_max_events");
+  require(check_interval_us % refit_interval_us == 0,
           "check_interval_us must be a positive multiple of refit_interval_us");
 }
 

@@ -78,6 +78,7 @@ struct ParamInfo {
   std::string name;
   std::string value;  // current value as text
   std::string help;
+  std::string range;  // the accepted values, e.g. "0..90" or "> 0, <= 1e+06"; empty: any
 };
 // Every parameter in table order; `value` is also valid JSON (a number, or
 // true / false).

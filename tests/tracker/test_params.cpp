@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "pipeline/params_json.hpp"
 #include "tracker/params.hpp"
 
@@ -81,6 +85,31 @@ TEST(Params, SummaryParamsBlockReadsBackAsAParameterFile) {
   Params q;
   apply_params_json(q, summary, "summary.json");
   EXPECT_EQ(params_to_json(p), params_to_json(q));
+}
+
+TEST(Params, EveryParameterIsRangeChecked) {
+  // A value outside each parameter's range is rejected by name.
+  for (const auto& [name, bad] : std::vector<std::pair<std::string, std::string>>{
+           {"line_add_distance_px", "-3"}, {"line_add_distance_px", "0"}, {"cluster_add_distance_px", "-1"},
+           {"refractory_same_us", "-1"}, {"neighbourhood_size", "33"}, {"neighbourhood_min_count", "25"},
+           {"line_merge_angle_deg", "91"}, {"hibernation_density", "-0.1"}, {"bin_px", "0"},
+           {"chain_min_events", "11"}, {"max_hibernation_us", "-5"}, {"degenerate_normal_xy", "2"}}) {
+    Params p;
+    set_param(p, name, bad);
+    try {
+      p.validate();
+      ADD_FAILURE() << name << " = " << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+  Params defaults;
+  EXPECT_NO_THROW(defaults.validate());
+  for (const ParamInfo& i : list_params(defaults)) {
+    if (i.name != "hibernation" && i.name != "flush_final_check" && i.name != "output_initializing") {
+      EXPECT_FALSE(i.range.empty()) << i.name << " has no range";
+    }
+  }
 }
 
 TEST(Params, ValidateRejectsCheckNotMultipleOfRefit) {
