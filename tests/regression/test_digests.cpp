@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ struct Case {
   std::optional<SensorSize> sensor;
   bool hibernation = true;
 };
+
+// gtest prints the case by name, not as bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<Case> cases() {
   const SensorSize davis240{240, 180};
