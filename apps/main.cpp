@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
     for (const auto& a : rest) {
       if (a == "--help" || a == "-h") {
         std::printf("usage: %s\n\n%s\n", c.usage, c.summary);
-        if (const auto o = command_options(c.name); !o.empty()) std::printf("\noptions:\n%.*s", static_cast<int>(o.size()), o.data());
+        if (const auto o = command_options(c.name); !o.empty()) {
+          std::printf("\noptions:\n%.*s", static_cast<int>(o.size()), o.data());
+        }
         return 0;
       }
     }
