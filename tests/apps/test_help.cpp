@@ -2,7 +2,8 @@
 // default; --version names the version.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "tests/apps/apps_support.hpp"
@@ -10,19 +11,19 @@
 namespace pltrack::test {
 namespace {
 
-// The "--name" literals a command's source file reads (its options), plus
-// the reader options when it takes them.
+// The "--name" literals a command's source file reads: a string literal that
+// is exactly an option name and an argument, as in args.value("--x"),
+// flag("--x"), number_option(args, "--x", ...); plus the reader options when
+// it takes them. (No std::regex: GCC 12 warns inside it under ASan.)
 std::set<std::string> options_in_source(const std::string& file) {
   const std::string src = read_file(std::string(PLTRACK_SOURCE_DIR) + "/apps/" + file);
   EXPECT_FALSE(src.empty()) << file;
   std::set<std::string> out;
-  const std::regex opt("\\(\"(--[a-z][a-z-]*)\"");  // args.value("--x"), flag("--x"), values("--x"), number_option(.., "--x")
-  for (auto it = std::sregex_iterator(src.begin(), src.end(), opt); it != std::sregex_iterator(); ++it) {
-    out.insert((*it)[1]);
-  }
-  const std::regex opt2(", \"(--[a-z][a-z-]*)\"");
-  for (auto it = std::sregex_iterator(src.begin(), src.end(), opt2); it != std::sregex_iterator(); ++it) {
-    out.insert((*it)[1]);
+  for (std::size_t at = src.find("\"--"); at != std::string::npos; at = src.find("\"--", at + 1)) {
+    std::size_t end = at + 3;
+    while (end < src.size() && (std::islower(static_cast<unsigned char>(src[end])) || src[end] == '-')) ++end;
+    const bool argument = at >= 1 && (src[at - 1] == '(' || (at >= 2 && src[at - 1] == ' ' && src[at - 2] == ','));
+    if (end > at + 3 && end < src.size() && src[end] == '"' && argument) out.insert(src.substr(at + 1, end - at - 1));
   }
   if (src.find("take_reader_options(args)") != std::string::npos) {
     out.insert("--sensor");
@@ -59,7 +60,10 @@ TEST(Help, VersionAndTopLevelHelp) {
   TempDir tmp;
   const CliResult v = run_cli("--version", tmp);
   EXPECT_EQ(v.code, 0);
-  EXPECT_TRUE(std::regex_match(v.out, std::regex("pltrack [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << v.out;
+  EXPECT_EQ(v.out.rfind("pltrack ", 0), 0u) << v.out;
+  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '.'), 2) << v.out;  // MAJOR.MINOR.PATCH
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(v.out[8]))) << v.out;
+  EXPECT_EQ(v.out.back(), '\n');
   const CliResult h = run_cli("--help", tmp);
   EXPECT_EQ(h.code, 0);
   for (const char* c : {"info", "track", "params", "simulate", "evaluate", "convert", "devices", "render", "plot"}) {
