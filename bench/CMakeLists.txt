@@ -12,3 +12,5 @@ endfunction()
 pltrack_add_bench(bench_reference SOURCES bench_reference.cpp LIBS pltrack_reference pltrack_io)
 # Both backends side by side (scripts/bench-backends.sh); the opencl one where it is built.
 pltrack_add_bench(bench_backends SOURCES bench_backends.cpp LIBS pltrack_pipeline pltrack_sim)
+# The per-step benchmarks (scripts/bench.sh, docs/performance.md).
+pltrack_add_bench(bench_steps SOURCES bench_steps.cpp LIBS pltrack_pipeline pltrack_sim)

@@ -33,7 +33,7 @@ void ReferenceBackend::process(const EventBatch& events, std::size_t begin, std:
       core.commit_rejected(e);
       continue;
     }
-    core.commit_filtered(e, match_event(core, e, cluster_matches_));
+    core.commit_filtered(e, index_.match(core, e, cluster_matches_));
   }
 }
 

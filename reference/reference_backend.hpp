@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "reference/match_index.hpp"
 #include "tracker/backend.hpp"
 #include "tracker/sae_filter.hpp"
 
@@ -16,12 +17,13 @@ MatchVerdict match_event(const TrackerCore& core, const Event& e, std::vector<in
 
 class ReferenceBackend final : public Backend {
  public:
-  ReferenceBackend(SensorSize sensor, const Params& params) : filter_(sensor, params) {}
+  ReferenceBackend(SensorSize sensor, const Params& params) : filter_(sensor, params), index_(sensor) {}
   std::string name() const override { return "reference"; }
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
 
  private:
   SaeFilter filter_;
+  MatchIndex index_;  // gives match_event's verdicts without scanning every object
   std::vector<int> cluster_matches_;
 };
 

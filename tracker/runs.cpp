@@ -3,25 +3,77 @@
 #include <algorithm>
 
 namespace pltrack {
+namespace {
 
-BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, std::vector<std::int64_t>& bins) {
-  BinRun best;
-  if (s.empty()) return best;
-  bins.clear();
-  for (const double v : s) bins.push_back(bin_of(v, bin_px));
-  std::sort(bins.begin(), bins.end());
-  bins.erase(std::unique(bins.begin(), bins.end()), bins.end());
-  BinRun cur{bins[0], bins[0]};
-  best = cur;
-  for (std::size_t i = 1; i < bins.size(); ++i) {
-    if (bins[i] - cur.last - 1 <= max_empty) {
-      cur.last = bins[i];
+// The scan over the occupied bins in ascending order, shared by both ways of
+// finding them. `next(b)` gives the next occupied bin or false.
+template <class Next>
+BinRun scan_runs(std::int64_t first_bin, int max_empty, Next&& next) {
+  BinRun cur{first_bin, first_bin};
+  BinRun best = cur;
+  std::int64_t b = 0;
+  while (next(b)) {
+    if (b - cur.last - 1 <= max_empty) {
+      cur.last = b;
     } else {
-      cur = {bins[i], bins[i]};
+      cur = {b, b};
     }
     if (cur.bins() > best.bins()) best = cur;
   }
   return best;
+}
+
+}  // namespace
+
+BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, std::vector<std::int64_t>& scratch) {
+  if (s.empty()) return BinRun{};
+  const std::size_t n = s.size();
+  scratch.resize(n);
+  std::int64_t lo = bin_of(s[0], bin_px), hi = lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t b = bin_of(s[i], bin_px);
+    scratch[i] = b;
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+  // Projections of a line's events span at most the sensor diagonal, so the
+  // bins nearly always fit a small bitmap: marking and scanning it costs
+  // O(n + range) where sorting cost O(n log n) (the check's main cost).
+  // Both ways visit the same occupied bins in the same order.
+  const std::uint64_t range = static_cast<std::uint64_t>(hi - lo) + 1;
+  if (range <= 8 * n + 4096) {
+    const std::size_t words = static_cast<std::size_t>((range + 63) / 64);
+    scratch.resize(n + words);  // the bitmap lives behind the bins
+    std::fill(scratch.begin() + static_cast<long>(n), scratch.end(), 0);
+    std::int64_t* bits = scratch.data() + n;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto off = static_cast<std::uint64_t>(scratch[i] - lo);
+      bits[off >> 6] = static_cast<std::int64_t>(static_cast<std::uint64_t>(bits[off >> 6]) | (std::uint64_t{1} << (off & 63)));
+    }
+    std::uint64_t pos = 1;  // bit 0 (bin lo) is the first run's start
+    return scan_runs(lo, max_empty, [&](std::int64_t& b) {
+      while (pos < range) {
+        const std::size_t w = static_cast<std::size_t>(pos >> 6);
+        const auto word = static_cast<std::uint64_t>(bits[w]) >> (pos & 63);
+        if (word != 0) {
+          pos += static_cast<std::uint64_t>(__builtin_ctzll(word));
+          b = lo + static_cast<std::int64_t>(pos);
+          ++pos;
+          return true;
+        }
+        pos = (static_cast<std::uint64_t>(w) + 1) << 6;
+      }
+      return false;
+    });
+  }
+  std::sort(scratch.begin(), scratch.end());
+  scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  std::size_t i = 1;
+  return scan_runs(scratch[0], max_empty, [&](std::int64_t& b) {
+    if (i >= scratch.size()) return false;
+    b = scratch[i++];
+    return true;
+  });
 }
 
 }  // namespace pltrack

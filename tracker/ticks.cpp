@@ -101,21 +101,24 @@ void TrackerCore::check_clusters(Micros now) {
   compact_clusters();
 }
 
-// Projects the line's events on its direction through m(now) and returns the
-// longest run (in bins); with keep_run, only the run's events stay.
-std::int64_t TrackerCore::connected_run(Line& l, Micros now, int max_empty, bool keep_run) {
+// Projects the line's events on its direction through m(now) (into
+// projections_) and returns their longest run of bins.
+BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty) {
   const Point2 m = line_midpoint(l.geom, now);
   projections_.clear();
   for (const PointEvent& e : l.events) projections_.push_back(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y));
-  const BinRun run = longest_run(projections_, params_.bin_px, max_empty, bins_);
-  if (keep_run && run.bins() > 0) {
-    const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
-      const std::int64_t b = bin_of(projections_[i], params_.bin_px);
-      return b >= run.first && b <= run.last;
-    });
-    if (removed > 0) l.dirty = true;
-  }
-  return run.bins();
+  return longest_run(projections_, params_.bin_px, max_empty, bins_);
+}
+
+// Keeps only the events inside `run`, reading the projections of the
+// connected_run call that found it (so the events are projected once).
+void TrackerCore::keep_run(Line& l, const BinRun& run) {
+  if (run.bins() <= 0) return;
+  const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
+    const std::int64_t b = bin_of(projections_[i], params_.bin_px);
+    return b >= run.first && b <= run.last;
+  });
+  if (removed > 0) l.dirty = true;
 }
 
 void TrackerCore::check_lines(Micros now) {
@@ -132,9 +135,9 @@ void TrackerCore::check_lines(Micros now) {
     }
     bool became_active = false;
     if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
-      const std::int64_t bins = connected_run(l, now, params_.init_max_empty_bins, false);
-      if (static_cast<double>(bins) * params_.bin_px >= params_.init_min_length_px) {
-        connected_run(l, now, params_.init_max_empty_bins, true);
+      const BinRun run = connected_run(l, now, params_.init_max_empty_bins);
+      if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px) {
+        keep_run(l, run);
         l.state = LineState::Active;
         became_active = true;
       } else {
@@ -142,7 +145,7 @@ void TrackerCore::check_lines(Micros now) {
       }
     }
     if (!remove && l.state == LineState::Active && !became_active) {
-      connected_run(l, now, trim_max_empty_, true);
+      keep_run(l, connected_run(l, now, trim_max_empty_));
       remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
     }
     if (!remove && l.state == LineState::Hibernated) {

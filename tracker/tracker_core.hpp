@@ -13,6 +13,7 @@
 #include "core/events.hpp"
 #include "tracker/objects.hpp"
 #include "tracker/params.hpp"
+#include "tracker/runs.hpp"
 #include "tracker/surface.hpp"
 
 namespace pltrack {
@@ -105,7 +106,8 @@ class TrackerCore {
   void emit_tracks(Micros now);
   void compact_clusters();
   void remove_lines(const std::vector<bool>& remove);
-  std::int64_t connected_run(Line& line, Micros now, int max_empty, bool keep_run);
+  BinRun connected_run(const Line& line, Micros now, int max_empty);
+  void keep_run(Line& line, const BinRun& run);
 
   SensorSize sensor_;
   Params params_;

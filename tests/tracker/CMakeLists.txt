@@ -7,4 +7,5 @@ pltrack_add_test(test_tracker
     test_chain.cpp
     test_checks.cpp
     test_cli.cpp
-  LIBS pltrack_pipeline)
+    test_match_index.cpp
+  LIBS pltrack_pipeline pltrack_sim)
