@@ -12,10 +12,18 @@ namespace {
 // in double, so a box must not be tight to the last bit.
 constexpr double kMarginPx = 1.0;
 
+constexpr MatchIndex::Box kNoCell{1, 0, 0, 0};
+
 }  // namespace
 
-MatchIndex::MatchIndex(SensorSize sensor, std::size_t min_objects)
-    : sensor_(sensor), min_objects_(min_objects), cols_((sensor.width + kCellPx - 1) / kCellPx), rows_((sensor.height + kCellPx - 1) / kCellPx) {}
+MatchIndex::MatchIndex(SensorSize sensor)
+    : sensor_(sensor), cols_((sensor.width + kCellPx - 1) / kCellPx), rows_((sensor.height + kCellPx - 1) / kCellPx) {
+  const std::size_t cells = static_cast<std::size_t>(cols_) * rows_;
+  for (Layer* l : {&lines_, &clusters_}) {
+    l->start.assign(cells + 1, 0);
+    l->added.resize(cells);
+  }
+}
 
 MatchIndex::Box MatchIndex::cell_box(double xlo, double ylo, double xhi, double yhi) const {
   if (!(std::isfinite(xlo) && std::isfinite(ylo) && std::isfinite(xhi) && std::isfinite(yhi))) {
@@ -26,121 +34,143 @@ MatchIndex::Box MatchIndex::cell_box(double xlo, double ylo, double xhi, double 
     const double c = std::floor(v / kCellPx);
     return static_cast<int>(std::clamp(c, -1.0, static_cast<double>(n)));
   };
-  Box b{cell(xlo, cols_), cell(ylo, rows_), cell(xhi, cols_), cell(yhi, rows_)};
-  b.cx0 = std::max(b.cx0, 0);
-  b.cy0 = std::max(b.cy0, 0);
-  b.cx1 = std::min(b.cx1, cols_ - 1);
-  b.cy1 = std::min(b.cy1, rows_ - 1);
-  if (b.cy0 > b.cy1) b.cx0 = b.cx1 + 1;  // empty either way
+  Box b{std::max(cell(xlo, cols_), 0), std::max(cell(ylo, rows_), 0), std::min(cell(xhi, cols_), cols_ - 1),
+        std::min(cell(yhi, rows_), rows_ - 1)};
+  if (b.cy0 > b.cy1) return kNoCell;
   return b;
 }
 
-void MatchIndex::fill(CellLists& lists, const std::vector<Box>& boxes) {
-  const std::size_t cells = static_cast<std::size_t>(cols_) * rows_;
-  lists.start.assign(cells + 1, 0);
-  for (const Box& b : boxes) {
+// A line matches only within reach of m(t) (b < reach); m(t) moves linearly
+// over the interval, and is monotone in t in floating point too, so the box
+// of m(from), m(to) widened by the reach holds every match.
+MatchIndex::Box MatchIndex::line_box(const LineGeom& g) const {
+  if (!g.matchable) return kNoCell;  // line_matches is false
+  const Point2 a = line_midpoint(g, from_), b = line_midpoint(g, to_);
+  const double r = std::abs(g.reach) + kMarginPx;
+  return cell_box(std::min(a.x, b.x) - r, std::min(a.y, b.y) - r, std::max(a.x, b.x) + r, std::max(a.y, b.y) + r);
+}
+
+// A cluster matches only within max_center_distance of its centre.
+MatchIndex::Box MatchIndex::cluster_box(const ClusterGeom& g) const {
+  if (!g.valid) return kNoCell;
+  const double r = std::abs(g.max_center_distance) + kMarginPx;
+  return cell_box(g.cx - r, g.cy - r, g.cx + r, g.cy + r);
+}
+
+void MatchIndex::fill(Layer& layer) {
+  const std::size_t cells = layer.added.size();
+  std::fill(layer.start.begin(), layer.start.end(), 0);
+  for (const Box& b : layer.boxes) {
     for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
-      for (int cx = b.cx0; cx <= b.cx1; ++cx) ++lists.start[static_cast<std::size_t>(cy) * cols_ + cx + 1];
+      for (int cx = b.cx0; cx <= b.cx1; ++cx) ++layer.start[static_cast<std::size_t>(cy) * cols_ + cx + 1];
     }
   }
-  for (std::size_t c = 0; c < cells; ++c) lists.start[c + 1] += lists.start[c];
-  lists.items.resize(lists.start[cells]);
+  for (std::size_t c = 0; c < cells; ++c) layer.start[c + 1] += layer.start[c];
+  layer.items.resize(layer.start[cells]);
   // Objects in index order, so every cell's list comes out ascending; start
-  // is used as the write cursor and shifted back afterwards.
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const Box& b = boxes[i];
+  // is the write cursor and is shifted back afterwards.
+  for (std::size_t i = 0; i < layer.boxes.size(); ++i) {
+    const Box& b = layer.boxes[i];
     for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
       for (int cx = b.cx0; cx <= b.cx1; ++cx) {
-        lists.items[lists.start[static_cast<std::size_t>(cy) * cols_ + cx]++] = static_cast<int>(i);
+        layer.items[layer.start[static_cast<std::size_t>(cy) * cols_ + cx]++] = static_cast<int>(i);
       }
     }
   }
-  for (std::size_t c = cells; c > 0; --c) lists.start[c] = lists.start[c - 1];
-  lists.start[0] = 0;
+  for (std::size_t c = cells; c > 0; --c) layer.start[c] = layer.start[c - 1];
+  layer.start[0] = 0;
+  for (const std::uint32_t c : layer.touched) layer.added[c].clear();
+  layer.touched.clear();
+}
+
+void MatchIndex::add(Layer& layer, int index, const Box& b) {
+  for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
+    for (int cx = b.cx0; cx <= b.cx1; ++cx) {
+      const auto c = static_cast<std::uint32_t>(cy * cols_ + cx);
+      if (layer.added[c].empty()) layer.touched.push_back(c);
+      layer.added[c].push_back(index);
+    }
+  }
 }
 
 void MatchIndex::rebuild(const TrackerCore& core) {
   core_ = &core;
   epoch_ = core.snapshot_epoch();
   built_ = true;
-  const auto& lines = core.lines();
-  const auto& clusters = core.clusters();
-  lines_indexed_ = lines.size();
-  clusters_indexed_ = clusters.size();
-  use_grid_ = core.anchored() && lines.size() + clusters.size() >= min_objects_;
-  if (!use_grid_) return;
   // Every event until the next tick lies in [from_, to_] (others take the scan).
   to_ = core.next_tick() - 1;
   from_ = core.next_tick() - core.params().refit_interval_us;
-
-  // A line matches only within reach of m(t) (b < reach); m(t) moves
-  // linearly over the interval (and is monotone in t in floating point too),
-  // so the box of m(from), m(to) widened by the reach holds every match.
-  boxes_.clear();
-  for (const Line& l : lines) {
-    if (!l.geom.matchable) {
-      boxes_.push_back({1, 0, 0, 0});  // line_matches is false: in no cell
-      continue;
-    }
-    const Point2 a = line_midpoint(l.geom, from_), b = line_midpoint(l.geom, to_);
-    const double r = std::abs(l.geom.reach) + kMarginPx;
-    boxes_.push_back(cell_box(std::min(a.x, b.x) - r, std::min(a.y, b.y) - r, std::max(a.x, b.x) + r,
-                              std::max(a.y, b.y) + r));
+  line_geom_.clear();
+  lines_.boxes.clear();
+  for (const Line& l : core.lines()) {
+    line_geom_.push_back(l.geom);
+    lines_.boxes.push_back(line_box(l.geom));
   }
-  fill(lines_, boxes_);
-
-  // A cluster matches only within max_center_distance of its centre.
-  boxes_.clear();
-  for (const Cluster& c : clusters) {
-    if (!c.alive || !c.geom.valid) {
-      boxes_.push_back({1, 0, 0, 0});
-      continue;
-    }
-    const double r = std::abs(c.geom.max_center_distance) + kMarginPx;
-    boxes_.push_back(cell_box(c.geom.cx - r, c.geom.cy - r, c.geom.cx + r, c.geom.cy + r));
+  fill(lines_);
+  cluster_geom_.clear();
+  clusters_.boxes.clear();
+  for (const Cluster& c : core.clusters()) {
+    cluster_geom_.push_back(c.geom);
+    clusters_.boxes.push_back(c.alive ? cluster_box(c.geom) : kNoCell);
   }
-  fill(clusters_, boxes_);
+  fill(clusters_);
+}
+
+// Objects created since the last look: their geometry is final until the next tick.
+void MatchIndex::sync(const TrackerCore& core) {
+  const auto& lines = core.lines();
+  for (std::size_t i = line_geom_.size(); i < lines.size(); ++i) {
+    line_geom_.push_back(lines[i].geom);
+    add(lines_, static_cast<int>(i), line_box(lines[i].geom));
+  }
+  const auto& clusters = core.clusters();
+  for (std::size_t i = cluster_geom_.size(); i < clusters.size(); ++i) {
+    cluster_geom_.push_back(clusters[i].geom);
+    add(clusters_, static_cast<int>(i), clusters[i].alive ? cluster_box(clusters[i].geom) : kNoCell);
+  }
 }
 
 MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vector<int>& matches) {
-  const auto& lines = core.lines();
-  const auto& clusters = core.clusters();
-  if (!built_ || core_ != &core || epoch_ != core.snapshot_epoch() || lines.size() < lines_indexed_ ||
-      clusters.size() < clusters_indexed_) {
-    rebuild(core);
-  }
-  if (!use_grid_ || e.t < from_ || e.t > to_ || !sensor_.contains(e.x, e.y) || !(core.sensor() == sensor_)) {
+  if (!core.anchored() || !(core.sensor() == sensor_) || !sensor_.contains(e.x, e.y)) {
     return match_event(core, e, matches);
   }
+  if (!built_ || core_ != &core || epoch_ != core.snapshot_epoch() || core.lines().size() < line_geom_.size() ||
+      core.clusters().size() < cluster_geom_.size()) {
+    rebuild(core);
+  }
+  if (e.t < from_ || e.t > to_) return match_event(core, e, matches);
+  sync(core);
   ++indexed_queries_;
   const std::size_t cell = static_cast<std::size_t>(e.y / kCellPx) * cols_ + e.x / kCellPx;
   const double ex = e.x, ey = e.y;
 
   // The same walk as match_event over an ascending superset of the matches:
-  // the cell's indexed objects, then those created since the rebuild.
+  // the cell's gridded objects, then those appended since the rebuild.
   MatchVerdict v;
   const double max_line_distance = core.params().line_add_distance_px;
   auto line = [&](int i) {
-    if (!line_matches(lines[static_cast<std::size_t>(i)].geom, ex, ey, e.t, max_line_distance)) return false;
+    if (!line_matches(line_geom_[static_cast<std::size_t>(i)], ex, ey, e.t, max_line_distance)) return false;
     if (++v.line_matches == 1) v.line = i;
     return v.line_matches == 2;
   };
   for (std::uint32_t k = lines_.start[cell]; k < lines_.start[cell + 1]; ++k) {
     if (line(lines_.items[k])) return v;
   }
-  for (std::size_t i = lines_indexed_; i < lines.size(); ++i) {
-    if (line(static_cast<int>(i))) return v;
+  for (const int i : lines_.added[cell]) {
+    if (line(i)) return v;
   }
   if (v.line_matches == 1) return v;
 
   matches.clear();
   const double max_cluster_distance = core.params().cluster_add_distance_px;
+  const auto& clusters = core.clusters();
+  // The geometry first (compact), then liveness: both must hold.
   auto cluster = [&](int i) {
-    const Cluster& c = clusters[static_cast<std::size_t>(i)];
-    if (c.alive && cluster_matches(c.geom, ex, ey, max_cluster_distance)) matches.push_back(i);
+    const auto u = static_cast<std::size_t>(i);
+    if (cluster_matches(cluster_geom_[u], ex, ey, max_cluster_distance) && clusters[u].alive) matches.push_back(i);
   };
   for (std::uint32_t k = clusters_.start[cell]; k < clusters_.start[cell + 1]; ++k) cluster(clusters_.items[k]);
-  for (std::size_t i = clusters_indexed_; i < clusters.size(); ++i) cluster(static_cast<int>(i));
+  for (const int i : clusters_.added[cell]) cluster(i);
   v.clusters = matches.data();
   v.n_clusters = static_cast<int>(matches.size());
   return v;

@@ -1,12 +1,12 @@
 // A spatial index for the match step: a uniform grid over the sensor that
 // lists, per cell, the lines and clusters an event in that cell could match
-// during the current tick interval. Geometry is frozen between ticks and
-// objects are only appended there (never moved or removed), so the index is
-// rebuilt once per tick and objects created since are scanned directly.
-// The exact rule functions decide every candidate, in ascending index order,
-// so the verdict is the one match_event gives; the index only skips objects
-// that cannot match. The per-event cost then follows the objects near the
-// event, not all of them.
+// during the current tick interval, with compact copies of their geometry.
+// Geometry is frozen between ticks and objects are only appended there
+// (never moved or removed), so the grid is rebuilt once per tick and objects
+// created since are added to it as they appear. The exact rule functions
+// decide every candidate, in ascending index order, so the verdict is the
+// one match_event gives; the grid only skips objects that cannot match, and
+// the per-event cost follows the objects near the event, not all of them.
 #pragma once
 
 #include <cstdint>
@@ -17,47 +17,51 @@
 
 namespace pltrack {
 
-// Cell lists in one array (compressed rows): rebuilt without allocation
-// once the arrays have grown to the usual size.
-struct CellLists {
-  std::vector<std::uint32_t> start;  // cells + 1 offsets into items
-  std::vector<int> items;            // object indices, ascending within a cell
-};
-
 class MatchIndex {
  public:
-  // min_objects: below it a plain scan is used (tests pass 0 to use the grid always).
-  explicit MatchIndex(SensorSize sensor, std::size_t min_objects = kMinObjects);
+  explicit MatchIndex(SensorSize sensor);
 
   // Equal to match_event(core, e, matches) for every event and state.
   MatchVerdict match(const TrackerCore& core, const Event& e, std::vector<int>& matches);
 
-  // Below this many objects a plain scan is cheaper than a rebuild.
-  static constexpr std::size_t kMinObjects = 8;
-  static constexpr int kCellPx = 16;
-
   // Queries answered from the grid (not by the full scan): for tests and benchmarks.
   std::uint64_t indexed_queries() const { return indexed_queries_; }
 
- private:
+  static constexpr int kCellPx = 16;
+
   struct Box {
     int cx0, cy0, cx1, cy1;  // inclusive cell range; cx0 > cx1: in no cell
   };
+
+ private:
+  // The objects of one kind: a compressed-row grid of those present at the
+  // last tick, and per-cell lists of those appended since (indices ascending
+  // in both, and every appended index above every gridded one).
+  struct Layer {
+    std::vector<std::uint32_t> start;     // cells + 1 offsets into items
+    std::vector<int> items;
+    std::vector<std::vector<int>> added;  // per cell
+    std::vector<std::uint32_t> touched;   // cells of `added` to clear at the next rebuild
+    std::vector<Box> boxes;               // scratch of the rebuild
+  };
+
   void rebuild(const TrackerCore& core);
+  void sync(const TrackerCore& core);
+  Box line_box(const LineGeom& g) const;
+  Box cluster_box(const ClusterGeom& g) const;
   Box cell_box(double xlo, double ylo, double xhi, double yhi) const;
-  void fill(CellLists& lists, const std::vector<Box>& boxes);
+  void fill(Layer& layer);
+  void add(Layer& layer, int index, const Box& b);
 
   SensorSize sensor_;
-  std::size_t min_objects_;
   int cols_, rows_;
   const TrackerCore* core_ = nullptr;
   std::uint64_t epoch_ = 0;
   bool built_ = false;
-  bool use_grid_ = false;
-  Micros from_ = 0, to_ = 0;  // the interval the index holds for, inclusive
-  std::size_t lines_indexed_ = 0, clusters_indexed_ = 0;
-  CellLists lines_, clusters_;
-  std::vector<Box> boxes_;  // scratch
+  Micros from_ = 0, to_ = 0;  // the interval the grid holds for, inclusive
+  std::vector<LineGeom> line_geom_;
+  std::vector<ClusterGeom> cluster_geom_;
+  Layer lines_, clusters_;
   std::uint64_t indexed_queries_ = 0;
 };
 

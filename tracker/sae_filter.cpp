@@ -30,4 +30,89 @@ bool filter_verdict(const Surface& sae, const Event& e, const FilterParams& fp) 
   return false;
 }
 
+SaeFilter::SaeFilter(SensorSize size, const Params& params)
+    : size_(size), width_(static_cast<std::size_t>(size.width)),
+      plane_size_(static_cast<std::size_t>(size.width) * size.height), fp_(FilterParams::from(params)),
+      cells_(2 * plane_size_, kOld) {
+  // Ages of kSpan and more must fail every test, as never does.
+  auto fits = [](Micros v) { return v >= 0 && v < kSpan; };
+  if (!fits(fp_.refractory_same_us) || !fits(fp_.refractory_opposite_us) || !fits(fp_.max_age_us)) widen();
+}
+
+// The same tests as filter_verdict, on d = e.t - base and cells v = t - base:
+// e.t - t < r  <=>  d - v < r, and e.t - t <= max_age  <=>  v >= d - max_age.
+bool SaeFilter::verdict(std::size_t c, const Event& e, std::int32_t d) const {
+  const std::int32_t* same = plane(e.p);
+  if (Micros{d} - same[c] < fp_.refractory_same_us) return false;
+  if (Micros{d} - plane(1 - e.p)[c] < fp_.refractory_opposite_us) return false;
+  const auto oldest = static_cast<std::int32_t>(d - fp_.max_age_us);  // >= -kSpan: no overflow
+  const int need = fp_.min_count + (same[c] >= oldest ? 1 : 0);
+  const int r = fp_.radius;
+  if (r == 2 && e.x >= 2 && e.y >= 2 && e.x + 2 < size_.width && e.y + 2 < size_.height) {
+    // The usual 5 x 5 window inside the image: 25 compares, no branch.
+    const std::int32_t* row = same + c - 2 * width_ - 2;
+    int count = 0;
+    for (int y = 0; y < 5; ++y, row += width_) {
+      for (int x = 0; x < 5; ++x) count += row[x] >= oldest ? 1 : 0;
+    }
+    return count >= need;
+  }
+  const int x0 = std::max(0, e.x - r), x1 = std::min(size_.width - 1, e.x + r);
+  const int y0 = std::max(0, e.y - r), y1 = std::min(size_.height - 1, e.y + r);
+  int count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    const std::int32_t* row = same + static_cast<std::size_t>(y) * width_;
+    for (int x = x0; x <= x1; ++x) count += row[x] >= oldest ? 1 : 0;
+  }
+  return count >= need;
+}
+
+bool SaeFilter::process_slow(const Event& e) {
+  if (!wide_) {
+    if (!fast_) {  // the first event sets the base
+      fast_ = true;
+      base_ = e.t;
+      return process(e);
+    }
+    if (e.t >= base_) {  // kSpan or more past the base
+      rebase(e.t);
+      return process(e);
+    }
+    widen();  // back in time before the base: not representable
+  }
+  const bool pass = filter_verdict(wide_sae_, e, fp_);
+  wide_sae_.set(e.p, e.x, e.y, e.t);
+  return pass;
+}
+
+void SaeFilter::rebase(Micros new_base) {
+  const Micros shift = new_base - base_;
+  for (std::int32_t& v : cells_) {
+    const Micros moved = v == kOld ? Micros{kOld} : Micros{v} - shift;
+    v = moved < -kSpan ? kOld : static_cast<std::int32_t>(moved);
+  }
+  base_ = new_base;
+}
+
+void SaeFilter::widen() {
+  wide_sae_ = surface();
+  wide_ = true;
+  fast_ = false;
+  cells_ = {};
+}
+
+Surface SaeFilter::surface() const {
+  if (wide_) return wide_sae_;
+  Surface s(size_);
+  for (int p = 0; p < 2; ++p) {
+    for (int y = 0; y < size_.height; ++y) {
+      for (int x = 0; x < size_.width; ++x) {
+        const std::int32_t v = plane(p)[static_cast<std::size_t>(y) * width_ + x];
+        if (v != kOld) s.set(p, x, y, base_ + v);
+      }
+    }
+  }
+  return s;
+}
+
 }  // namespace pltrack

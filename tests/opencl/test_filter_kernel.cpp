@@ -47,12 +47,13 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
   }
   EXPECT_EQ(mismatches, 0u) << what;
   const std::vector<Micros> sae = stage.read_surfaces();
+  const Surface ref_sae = ref.surface();  // a copy, made once
   std::size_t diff = 0;
   for (int p = 0; p < 2; ++p) {
     for (int y = 0; y < fc.sensor.height; ++y) {
       for (int x = 0; x < fc.sensor.width; ++x) {
         const std::size_t k = (static_cast<std::size_t>(p) * fc.sensor.height + y) * fc.sensor.width + x;
-        diff += sae[k] != ref.surface().at(p, x, y);
+        diff += sae[k] != ref_sae.at(p, x, y);
       }
     }
   }

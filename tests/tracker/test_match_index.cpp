@@ -21,7 +21,7 @@ namespace {
 // and commits match_event's.
 class ComparingBackend final : public Backend {
  public:
-  ComparingBackend(SensorSize sensor, const Params& params) : filter_(sensor, params), index_(sensor, 0) {}  // the grid even for one object
+  ComparingBackend(SensorSize sensor, const Params& params) : filter_(sensor, params), index_(sensor) {}
   std::string name() const override { return "comparing"; }
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override {
     for (std::size_t i = begin; i < end; ++i) {
