@@ -14,6 +14,10 @@ constexpr double kMarginPx = 1.0;
 
 constexpr MatchIndex::Box kNoCell{1, 0, 0, 0};
 
+// Widening of a band, px: the exact test computes u . (e - m) in another
+// order, which differs from u . e - u . m by a few ulps of values below 1e5.
+constexpr double kBandMarginPx = 1e-3;
+
 }  // namespace
 
 MatchIndex::MatchIndex(SensorSize sensor)
@@ -48,6 +52,17 @@ MatchIndex::Box MatchIndex::line_box(const LineGeom& g) const {
   const Point2 a = line_midpoint(g, from_), b = line_midpoint(g, to_);
   const double r = std::abs(g.reach) + kMarginPx;
   return cell_box(std::min(a.x, b.x) - r, std::min(a.y, b.y) - r, std::max(a.x, b.x) + r, std::max(a.y, b.y) + r);
+}
+
+// |u . (e - m(t))| < max_distance with u . m(t) between its values at from
+// and to (it is linear in t): u . e lies within that range widened by
+// max_distance. Non-finite geometry never matches; its band rejects or not,
+// either way the exact test decides nothing differently.
+MatchIndex::Band MatchIndex::line_band(const LineGeom& g, double max_distance) const {
+  const Point2 a = line_midpoint(g, from_), b = line_midpoint(g, to_);
+  const double sa = g.ux * a.x + g.uy * a.y, sb = g.ux * b.x + g.uy * b.y;
+  const double w = std::abs(max_distance) + kBandMarginPx;
+  return {g.ux, g.uy, std::min(sa, sb) - w, std::max(sa, sb) + w};
 }
 
 // A cluster matches only within max_center_distance of its centre.
@@ -101,9 +116,12 @@ void MatchIndex::rebuild(const TrackerCore& core) {
   to_ = core.next_tick() - 1;
   from_ = core.next_tick() - core.params().refit_interval_us;
   line_geom_.clear();
+  line_band_.clear();
   lines_.boxes.clear();
+  const double max_line_distance = core.params().line_add_distance_px;
   for (const Line& l : core.lines()) {
     line_geom_.push_back(l.geom);
+    line_band_.push_back(line_band(l.geom, max_line_distance));
     lines_.boxes.push_back(line_box(l.geom));
   }
   fill(lines_);
@@ -121,6 +139,7 @@ void MatchIndex::sync(const TrackerCore& core) {
   const auto& lines = core.lines();
   for (std::size_t i = line_geom_.size(); i < lines.size(); ++i) {
     line_geom_.push_back(lines[i].geom);
+    line_band_.push_back(line_band(lines[i].geom, core.params().line_add_distance_px));
     add(lines_, static_cast<int>(i), line_box(lines[i].geom));
   }
   const auto& clusters = core.clusters();
@@ -149,7 +168,11 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
   MatchVerdict v;
   const double max_line_distance = core.params().line_add_distance_px;
   auto line = [&](int i) {
-    if (!line_matches(line_geom_[static_cast<std::size_t>(i)], ex, ey, e.t, max_line_distance)) return false;
+    const auto u = static_cast<std::size_t>(i);
+    const Band& band = line_band_[u];
+    const double s = band.ux * ex + band.uy * ey;
+    if (!(s >= band.lo && s <= band.hi)) return false;  // outside the band (or NaN): no match
+    if (!line_matches(line_geom_[u], ex, ey, e.t, max_line_distance)) return false;
     if (++v.line_matches == 1) v.line = i;
     return v.line_matches == 2;
   };

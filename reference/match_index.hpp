@@ -45,7 +45,15 @@ class MatchIndex {
     std::vector<Box> boxes;               // scratch of the rebuild
   };
 
+  // A line's events match only inside a thin band along its normal: the
+  // normal coordinate u . e within [lo, hi] over the whole interval. Tested
+  // before the exact test, without its division, it rejects most candidates.
+  struct Band {
+    double ux, uy, lo, hi;
+  };
+
   void rebuild(const TrackerCore& core);
+  Band line_band(const LineGeom& g, double max_distance) const;
   void sync(const TrackerCore& core);
   Box line_box(const LineGeom& g) const;
   Box cluster_box(const ClusterGeom& g) const;
@@ -60,6 +68,7 @@ class MatchIndex {
   bool built_ = false;
   Micros from_ = 0, to_ = 0;  // the interval the grid holds for, inclusive
   std::vector<LineGeom> line_geom_;
+  std::vector<Band> line_band_;
   std::vector<ClusterGeom> cluster_geom_;
   Layer lines_, clusters_;
   std::uint64_t indexed_queries_ = 0;

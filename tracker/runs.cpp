@@ -26,13 +26,16 @@ BinRun scan_runs(std::int64_t first_bin, int max_empty, Next&& next) {
 }  // namespace
 
 BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, std::vector<std::int64_t>& scratch) {
-  if (s.empty()) return BinRun{};
-  const std::size_t n = s.size();
-  scratch.resize(n);
-  std::int64_t lo = bin_of(s[0], bin_px), hi = lo;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int64_t b = bin_of(s[i], bin_px);
-    scratch[i] = b;
+  std::vector<std::int64_t> bins(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) bins[i] = bin_of(s[i], bin_px);
+  return longest_run_of_bins(bins, max_empty, scratch);
+}
+
+BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty, std::vector<std::int64_t>& scratch) {
+  if (bins.empty()) return BinRun{};
+  const std::size_t n = bins.size();
+  std::int64_t lo = bins[0], hi = lo;
+  for (const std::int64_t b : bins) {
     lo = std::min(lo, b);
     hi = std::max(hi, b);
   }
@@ -43,18 +46,16 @@ BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, s
   const std::uint64_t range = static_cast<std::uint64_t>(hi - lo) + 1;
   if (range <= 8 * n + 4096) {
     const std::size_t words = static_cast<std::size_t>((range + 63) / 64);
-    scratch.resize(n + words);  // the bitmap lives behind the bins
-    std::fill(scratch.begin() + static_cast<long>(n), scratch.end(), 0);
-    std::int64_t* bits = scratch.data() + n;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto off = static_cast<std::uint64_t>(scratch[i] - lo);
-      bits[off >> 6] = static_cast<std::int64_t>(static_cast<std::uint64_t>(bits[off >> 6]) | (std::uint64_t{1} << (off & 63)));
+    scratch.assign(words, 0);
+    for (const std::int64_t b : bins) {
+      const auto off = static_cast<std::uint64_t>(b - lo);
+      scratch[off >> 6] = static_cast<std::int64_t>(static_cast<std::uint64_t>(scratch[off >> 6]) | (std::uint64_t{1} << (off & 63)));
     }
     std::uint64_t pos = 1;  // bit 0 (bin lo) is the first run's start
     return scan_runs(lo, max_empty, [&](std::int64_t& b) {
       while (pos < range) {
         const std::size_t w = static_cast<std::size_t>(pos >> 6);
-        const auto word = static_cast<std::uint64_t>(bits[w]) >> (pos & 63);
+        const auto word = static_cast<std::uint64_t>(scratch[w]) >> (pos & 63);
         if (word != 0) {
           pos += static_cast<std::uint64_t>(__builtin_ctzll(word));
           b = lo + static_cast<std::int64_t>(pos);
@@ -66,6 +67,7 @@ BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, s
       return false;
     });
   }
+  scratch = bins;
   std::sort(scratch.begin(), scratch.end());
   scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
   std::size_t i = 1;

@@ -21,8 +21,18 @@ inline std::int64_t bin_of(double s, double bin_px);
 // input gives a run of 0 bins. `scratch` avoids allocation across calls.
 BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, std::vector<std::int64_t>& scratch);
 
+// The same over bins already computed (any order, repeats allowed).
+BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty, std::vector<std::int64_t>& scratch);
+
 }  // namespace pltrack
 
 #include <cmath>
 
-inline std::int64_t pltrack::bin_of(double s, double bin_px) { return static_cast<std::int64_t>(std::floor(s / bin_px)); }
+// floor(s / bin_px) without the libm call: truncation, one down for negative
+// non-integers. Equal to std::floor for every quotient an int64 holds (above
+// 2^53 every double is an integer, so the conversion back is exact).
+inline std::int64_t pltrack::bin_of(double s, double bin_px) {
+  const double q = s / bin_px;
+  const auto i = static_cast<std::int64_t>(q);
+  return q < static_cast<double>(i) ? i - 1 : i;
+}

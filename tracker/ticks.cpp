@@ -101,21 +101,21 @@ void TrackerCore::check_clusters(Micros now) {
   compact_clusters();
 }
 
-// Projects the line's events on its direction through m(now) (into
-// projections_) and returns their longest run of bins.
+// Projects the line's events on its direction through m(now), into their
+// bins (bins_), and returns the longest run of bins.
 BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty) {
   const Point2 m = line_midpoint(l.geom, now);
-  projections_.clear();
-  for (const PointEvent& e : l.events) projections_.push_back(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y));
-  return longest_run(projections_, params_.bin_px, max_empty, bins_);
+  bins_.clear();
+  for (const PointEvent& e : l.events) bins_.push_back(bin_of(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y), params_.bin_px));
+  return longest_run_of_bins(bins_, max_empty, run_scratch_);
 }
 
-// Keeps only the events inside `run`, reading the projections of the
+// Keeps only the events inside `run`, reading the bins of the
 // connected_run call that found it (so the events are projected once).
 void TrackerCore::keep_run(Line& l, const BinRun& run) {
   if (run.bins() <= 0) return;
   const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
-    const std::int64_t b = bin_of(projections_[i], params_.bin_px);
+    const std::int64_t b = bins_[i];
     return b >= run.first && b <= run.last;
   });
   if (removed > 0) l.dirty = true;

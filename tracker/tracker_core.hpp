@@ -132,8 +132,8 @@ class TrackerCore {
 
   // Scratch, reused so that the per-event and per-tick paths do not allocate.
   std::vector<ChainCell> chain_;
-  std::vector<double> projections_;
-  std::vector<std::int64_t> bins_;
+  std::vector<std::int64_t> bins_;        // of a line's events, in time order (connected_run)
+  std::vector<std::int64_t> run_scratch_;
 };
 
 }  // namespace pltrack
