@@ -61,7 +61,9 @@ MatchIndex::Box MatchIndex::line_box(const LineGeom& g) const {
 MatchIndex::Band MatchIndex::line_band(const LineGeom& g, double max_distance) const {
   const Point2 a = line_midpoint(g, from_), b = line_midpoint(g, to_);
   const double sa = g.ux * a.x + g.uy * a.y, sb = g.ux * b.x + g.uy * b.y;
-  const double w = std::abs(max_distance) + kBandMarginPx;
+  // The dot products round relative to their terms (huge for a fast line).
+  const double terms = std::abs(g.ux * a.x) + std::abs(g.uy * a.y) + std::abs(g.ux * b.x) + std::abs(g.uy * b.y);
+  const double w = std::abs(max_distance) + kBandMarginPx + 1e-12 * terms;
   return {g.ux, g.uy, std::min(sa, sb) - w, std::max(sa, sb) + w};
 }
 
@@ -72,25 +74,42 @@ MatchIndex::Box MatchIndex::cluster_box(const ClusterGeom& g) const {
   return cell_box(g.cx - r, g.cy - r, g.cx + r, g.cy + r);
 }
 
+// |k . (e - c)| < max_distance: k . e within k . c +- max_distance.
+MatchIndex::Band MatchIndex::cluster_band(const ClusterGeom& g, double max_distance) const {
+  const double s = g.kx * g.cx + g.ky * g.cy;
+  const double w = std::abs(max_distance) + kBandMarginPx + 1e-12 * (std::abs(g.kx * g.cx) + std::abs(g.ky * g.cy));
+  return {g.kx, g.ky, s - w, s + w};
+}
+
+// Whether some pixel of the cell may lie in the band: the range of u . p
+// over the cell's pixel rectangle meets [lo, hi] (with the margin again, for
+// the corners' rounding; NaN keeps the cell).
+bool MatchIndex::band_meets_cell(const Band& b, int cx, int cy) const {
+  const double x0 = cx * kCellPx, x1 = x0 + (kCellPx - 1), y0 = cy * kCellPx, y1 = y0 + (kCellPx - 1);
+  const double ax = b.ux * x0, bx = b.ux * x1, ay = b.uy * y0, by = b.uy * y1;
+  const double lo = std::min(ax, bx) + std::min(ay, by), hi = std::max(ax, bx) + std::max(ay, by);
+  return !(hi < b.lo - kBandMarginPx || lo > b.hi + kBandMarginPx);
+}
+
+void MatchIndex::cells_of(const Box& box, const Band& band, std::vector<std::uint32_t>& out) const {
+  for (int cy = box.cy0; box.cx0 <= box.cx1 && cy <= box.cy1; ++cy) {
+    for (int cx = box.cx0; cx <= box.cx1; ++cx) {
+      if (band_meets_cell(band, cx, cy)) out.push_back(static_cast<std::uint32_t>(cy * cols_ + cx));
+    }
+  }
+}
+
 void MatchIndex::fill(Layer& layer) {
   const std::size_t cells = layer.added.size();
   std::fill(layer.start.begin(), layer.start.end(), 0);
-  for (const Box& b : layer.boxes) {
-    for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
-      for (int cx = b.cx0; cx <= b.cx1; ++cx) ++layer.start[static_cast<std::size_t>(cy) * cols_ + cx + 1];
-    }
-  }
+  for (const std::uint32_t c : layer.cells) ++layer.start[c + 1];
   for (std::size_t c = 0; c < cells; ++c) layer.start[c + 1] += layer.start[c];
   layer.items.resize(layer.start[cells]);
   // Objects in index order, so every cell's list comes out ascending; start
   // is the write cursor and is shifted back afterwards.
-  for (std::size_t i = 0; i < layer.boxes.size(); ++i) {
-    const Box& b = layer.boxes[i];
-    for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
-      for (int cx = b.cx0; cx <= b.cx1; ++cx) {
-        layer.items[layer.start[static_cast<std::size_t>(cy) * cols_ + cx]++] = static_cast<int>(i);
-      }
-    }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < layer.cells_end.size(); ++i) {
+    for (; k < layer.cells_end[i]; ++k) layer.items[layer.start[layer.cells[k]]++] = static_cast<int>(i);
   }
   for (std::size_t c = cells; c > 0; --c) layer.start[c] = layer.start[c - 1];
   layer.start[0] = 0;
@@ -98,13 +117,12 @@ void MatchIndex::fill(Layer& layer) {
   layer.touched.clear();
 }
 
-void MatchIndex::add(Layer& layer, int index, const Box& b) {
-  for (int cy = b.cy0; b.cx0 <= b.cx1 && cy <= b.cy1; ++cy) {
-    for (int cx = b.cx0; cx <= b.cx1; ++cx) {
-      const auto c = static_cast<std::uint32_t>(cy * cols_ + cx);
-      if (layer.added[c].empty()) layer.touched.push_back(c);
-      layer.added[c].push_back(index);
-    }
+void MatchIndex::add(Layer& layer, int index, const Box& box, const Band& band) {
+  layer.cells.clear();
+  cells_of(box, band, layer.cells);
+  for (const std::uint32_t c : layer.cells) {
+    if (layer.added[c].empty()) layer.touched.push_back(c);
+    layer.added[c].push_back(index);
   }
 }
 
@@ -117,19 +135,24 @@ void MatchIndex::rebuild(const TrackerCore& core) {
   from_ = core.next_tick() - core.params().refit_interval_us;
   line_geom_.clear();
   line_band_.clear();
-  lines_.boxes.clear();
+  lines_.cells.clear();
+  lines_.cells_end.clear();
   const double max_line_distance = core.params().line_add_distance_px;
   for (const Line& l : core.lines()) {
     line_geom_.push_back(l.geom);
     line_band_.push_back(line_band(l.geom, max_line_distance));
-    lines_.boxes.push_back(line_box(l.geom));
+    cells_of(line_box(l.geom), line_band_.back(), lines_.cells);
+    lines_.cells_end.push_back(static_cast<std::uint32_t>(lines_.cells.size()));
   }
   fill(lines_);
   cluster_geom_.clear();
-  clusters_.boxes.clear();
+  clusters_.cells.clear();
+  clusters_.cells_end.clear();
+  const double max_cluster_distance = core.params().cluster_add_distance_px;
   for (const Cluster& c : core.clusters()) {
     cluster_geom_.push_back(c.geom);
-    clusters_.boxes.push_back(c.alive ? cluster_box(c.geom) : kNoCell);
+    if (c.alive) cells_of(cluster_box(c.geom), cluster_band(c.geom, max_cluster_distance), clusters_.cells);
+    clusters_.cells_end.push_back(static_cast<std::uint32_t>(clusters_.cells.size()));
   }
   fill(clusters_);
 }
@@ -140,12 +163,14 @@ void MatchIndex::sync(const TrackerCore& core) {
   for (std::size_t i = line_geom_.size(); i < lines.size(); ++i) {
     line_geom_.push_back(lines[i].geom);
     line_band_.push_back(line_band(lines[i].geom, core.params().line_add_distance_px));
-    add(lines_, static_cast<int>(i), line_box(lines[i].geom));
+    add(lines_, static_cast<int>(i), line_box(lines[i].geom), line_band_.back());
   }
   const auto& clusters = core.clusters();
   for (std::size_t i = cluster_geom_.size(); i < clusters.size(); ++i) {
     cluster_geom_.push_back(clusters[i].geom);
-    add(clusters_, static_cast<int>(i), clusters[i].alive ? cluster_box(clusters[i].geom) : kNoCell);
+    if (!clusters[i].alive) continue;
+    add(clusters_, static_cast<int>(i), cluster_box(clusters[i].geom),
+        cluster_band(clusters[i].geom, core.params().cluster_add_distance_px));
   }
 }
 

@@ -42,7 +42,8 @@ class MatchIndex {
     std::vector<int> items;
     std::vector<std::vector<int>> added;  // per cell
     std::vector<std::uint32_t> touched;   // cells of `added` to clear at the next rebuild
-    std::vector<Box> boxes;               // scratch of the rebuild
+    std::vector<std::uint32_t> cells;     // scratch of the rebuild: the cells of every object,
+    std::vector<std::uint32_t> cells_end; // object i's are [cells_end[i-1], cells_end[i])
   };
 
   // A line's events match only inside a thin band along its normal: the
@@ -54,12 +55,16 @@ class MatchIndex {
 
   void rebuild(const TrackerCore& core);
   Band line_band(const LineGeom& g, double max_distance) const;
+  Band cluster_band(const ClusterGeom& g, double max_distance) const;
+  bool band_meets_cell(const Band& b, int cx, int cy) const;
+  // Appends the cells of the box that the band crosses.
+  void cells_of(const Box& box, const Band& band, std::vector<std::uint32_t>& out) const;
   void sync(const TrackerCore& core);
   Box line_box(const LineGeom& g) const;
   Box cluster_box(const ClusterGeom& g) const;
   Box cell_box(double xlo, double ylo, double xhi, double yhi) const;
   void fill(Layer& layer);
-  void add(Layer& layer, int index, const Box& b);
+  void add(Layer& layer, int index, const Box& box, const Band& band);
 
   SensorSize sensor_;
   int cols_, rows_;
