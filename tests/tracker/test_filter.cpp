@@ -1,6 +1,8 @@
 // Spec §3: refractory and neighbourhood filter.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "tracker/sae_filter.hpp"
 
 namespace pltrack {
@@ -93,6 +95,64 @@ TEST(SaeFilter, EveryEventWritesItsCellEvenWhenRejected) {
   EXPECT_FALSE(f.process({12000, 50, 50, 1}));
   EXPECT_TRUE(f.process({20000, 50, 50, 1}));
   EXPECT_EQ(f.surface().at(1, 50, 50), 20000);
+}
+
+// SaeFilter (compact 32-bit surface, moving base) against filter_verdict on
+// the 64-bit surface, event by event: dense random streams on a small sensor
+// with gaps that move the base (and age cells out), a step back in time
+// (the switch to 64 bits), and parameters beyond the compact span.
+struct StreamCase {
+  const char* name;
+  Micros big_gap;        // added now and then: moves the base
+  bool step_back;        // one event goes back in time mid-stream
+  Micros max_age_us;     // neighbourhood age
+};
+
+void expect_same_as_definition(const StreamCase& c, std::uint32_t seed) {
+  const SensorSize s{23, 17};
+  Params params;
+  params.neighbourhood_max_age_us = c.max_age_us;
+  params.neighbourhood_min_count = 2;
+  params.refractory_same_us = 300;
+  params.refractory_opposite_us = 100;
+  SaeFilter fast(s, params);
+  Surface sae(s);
+  const FilterParams fp = FilterParams::from(params);
+  std::mt19937_64 rng(seed);
+  Micros t = static_cast<Micros>(rng() % 100000) - 50000;
+  std::uint64_t passed = 0, mismatches = 0;
+  const int n = 60000;
+  for (int i = 0; i < n; ++i) {
+    t += static_cast<Micros>(rng() % 40);
+    if (c.big_gap > 0 && rng() % 5000 == 0) t += c.big_gap + static_cast<Micros>(rng() % 1000);
+    Micros et = t;
+    if (c.step_back && i == n / 2) et = t - (Micros{1} << 31);
+    const Event e{et, static_cast<std::uint16_t>(rng() % s.width), static_cast<std::uint16_t>(rng() % s.height),
+                  static_cast<std::uint8_t>(rng() % 2)};
+    const bool want = filter_verdict(sae, e, fp);
+    sae.set(e.p, e.x, e.y, e.t);
+    const bool got = fast.process(e);
+    mismatches += want != got;
+    passed += want;
+  }
+  EXPECT_EQ(mismatches, 0u) << c.name;
+  EXPECT_GT(passed, n / 20u) << c.name << ": a stream that passes nothing proves little";
+  if (c.max_age_us < SaeFilter::kSpan) {  // with huge ages nearly all pass
+    EXPECT_LT(passed, n - n / 20u) << c.name;
+  }
+}
+
+TEST(SaeFilter, CompactSurfaceGivesTheDefinitionsVerdicts) {
+  const StreamCase cases[] = {
+      {"plain", 0, false, 2000},
+      {"base moves", SaeFilter::kSpan / 3, false, 2000},
+      {"gaps beyond the span", 3 * SaeFilter::kSpan, false, 2000},
+      {"back in time", SaeFilter::kSpan / 3, true, 2000},
+      {"age beyond the span", SaeFilter::kSpan / 3, false, SaeFilter::kSpan + 5},
+  };
+  for (const StreamCase& c : cases) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) expect_same_as_definition(c, seed);
+  }
 }
 
 }  // namespace

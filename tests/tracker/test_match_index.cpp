@@ -4,6 +4,8 @@
 // of the matching clusters.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <string>
 
 #include "io/reader.hpp"
@@ -11,6 +13,7 @@
 #include "reference/reference_backend.hpp"
 #include "sim/sim_run.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/tracker/support.hpp"
 #include "tracker/sae_filter.hpp"
 #include "tracker/tracker.hpp"
 
@@ -140,6 +143,77 @@ TEST(MatchIndex, SameVerdictsOnShapes) {
   SensorSize sensor;
   const EventBatch events = read_all(test::data_file("ecd/shapes_rotation.txt"), sensor, SensorSize{240, 180});
   expect_same_verdicts(events, sensor, Params{}, 1 << 20);
+}
+
+}  // namespace
+}  // namespace pltrack
+
+namespace pltrack {
+namespace {
+
+using Access = TrackerCoreTestAccess;
+
+bool same_verdict(const MatchVerdict& a, const MatchVerdict& b) {
+  if (a.line_matches != b.line_matches || (a.line_matches == 1 && a.line != b.line)) return false;
+  if (a.line_matches >= 1) return true;
+  return std::vector<int>(a.clusters, a.clusters + a.n_clusters) == std::vector<int>(b.clusters, b.clusters + b.n_clusters);
+}
+
+// Random states (moving, still and hibernated lines of every length and
+// angle, clusters, objects appended mid-interval) and events near them.
+TEST(MatchIndex, SameVerdictsOnRandomStates) {
+  const SensorSize sensor{346, 260};
+  std::uint64_t matched_lines = 0, matched_clusters = 0, queries = 0, mismatches = 0;
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    TrackerCore core(sensor, Params{}, nullptr);
+    core.advance_to(0);  // anchored, next tick at 5 ms
+    MatchIndex index(sensor);
+    std::vector<std::pair<double, double>> anchors;  // points near which events fall
+    auto add_objects = [&](int lines, int clusters) {
+      for (int i = 0; i < lines; ++i) {
+        const double x0 = uni(-40, 386), y0 = uni(-40, 300), a = uni(0, 3.1416), len = uni(5, 300);
+        const double x1 = x0 + len * std::cos(a), y1 = y0 + len * std::sin(a);
+        const auto state = static_cast<LineState>(rng() % 3);
+        auto pts = (rng() % 2) ? test::segment(x0, y0, x1, y1, -20000, static_cast<Micros>(rng() % 400))
+                               : test::still_segment(x0, y0, x1, y1, -20000);
+        if (pts.size() < 3) continue;
+        Access::add_line(core, pts, state, -20000);
+        anchors.push_back({(x0 + x1) / 2, (y0 + y1) / 2});
+        anchors.push_back({x0, y0});
+      }
+      for (int i = 0; i < clusters; ++i) {
+        const double x0 = uni(0, 346), y0 = uni(0, 260), a = uni(0, 3.1416), len = uni(3, 40);
+        Access::add_cluster(core, test::segment(x0, y0, x0 + len * std::cos(a), y0 + len * std::sin(a), -1000, 10));
+        anchors.push_back({x0, y0});
+      }
+    };
+    add_objects(static_cast<int>(rng() % 60), static_cast<int>(rng() % 60));
+    std::vector<int> want_c, got_c;
+    for (int round = 0; round < 2; ++round) {
+      for (int k = 0; k < 3000; ++k) {
+        double x = uni(0, 346), y = uni(0, 260);
+        if (k % 3 != 0 && !anchors.empty()) {
+          const auto& p = anchors[rng() % anchors.size()];
+          x = p.first + uni(-25, 25);
+          y = p.second + uni(-25, 25);
+        }
+        if (!sensor.contains(static_cast<int>(x), static_cast<int>(y)) || x < 0 || y < 0) continue;
+        const Event e{static_cast<Micros>(rng() % 5000), static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), 1};
+        const MatchVerdict want = match_event(core, e, want_c);
+        const MatchVerdict got = index.match(core, e, got_c);
+        ++queries;
+        mismatches += !same_verdict(want, got);
+        matched_lines += want.line_matches > 0;
+        matched_clusters += want.line_matches == 0 && want.n_clusters > 0;
+      }
+      add_objects(5, 5);  // as promotions and chains would, between two ticks
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(matched_lines, queries / 50) << "events must hit lines, or this tests little";
+  EXPECT_GT(matched_clusters, queries / 200);
 }
 
 }  // namespace
