@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
     for (const char* in : {"apriltag", "flight"}) {
       benchmark::RegisterBenchmark(("BM_Track/" + be + "/" + in).c_str(), BM_Track, be, std::string(in))
           ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+          ->MeasureProcessCPUTime();  // the opencl backend's device threads (PoCL) count too
     }
   }
   benchmark::Initialize(&argc, argv);

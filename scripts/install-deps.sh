@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   liblz4-dev libzstd-dev
+  time  # /usr/bin/time: peak RSS in scripts/bench.sh
   clang-14 libclang-rt-14-dev
 )
 

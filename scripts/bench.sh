@@ -1,0 +1,210 @@
+#!/usr/bin/env bash
+# Runs every benchmark of the tracker's steps (bench/bench_steps, medians of
+# several repetitions), a whole-process run of `pltrack track` per backend
+# (medians of several runs), and the memory check (peak RSS of a 60 s flight
+# within 1.2x of a 6 s one), and writes docs/performance.md.
+#
+#   scripts/bench.sh [--build DIR] [--baseline DIR] [--runs N] [--out FILE]
+#   --baseline DIR: the build folder of an older version; its pltrack runs
+#                   beside this one, in the same run, for the ratios.
+# Exits 1 when the memory check fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-bench baseline="" runs=3 out=docs/performance.md
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build="$2"; shift 2 ;;
+    --baseline) baseline="$2"; shift 2 ;;
+    --runs) runs="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    *) echo "usage: scripts/bench.sh [--build DIR] [--baseline DIR] [--runs N] [--out FILE]" >&2; exit 2 ;;
+  esac
+done
+data="${PLTRACK_DATA_DIR:-../shared/data}"
+if [ -f "$build/CMakeCache.txt" ]; then
+  cmake -S . -B "$build" >/dev/null  # an existing build keeps its options
+else
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLTRACK_BUILD_TESTS=OFF >/dev/null
+fi
+cmake --build "$build" -j "$(nproc)" --target pltrack bench_steps >/dev/null
+pl="$build/pltrack"
+work="$build/bench-data"
+mkdir -p "$work"
+
+# Inputs: simulated flights (6 s and 60 s, seed 1) and AprilTag as .bin.
+for secs in 6 60; do
+  f="$work/flight-${secs}s.bin"
+  [ -f "$f" ] || "$pl" simulate powerline-flight --seed 1 --duration "$secs" --out "$f" --quiet
+done
+inputs=("$work/flight-60s.bin")
+if [ -f "$data/davis346_apriltag.txt" ]; then
+  [ -f "$work/apriltag.bin" ] || "$pl" convert "$data/davis346_apriltag.txt" "$work/apriltag.bin" --quiet
+  inputs+=("$work/apriltag.bin")
+fi
+backends=(reference)
+"$pl" devices >/dev/null 2>&1 && backends+=(opencl)
+
+cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+
+# Per-step benchmarks: median of 5 repetitions. The JSON has one member per
+# line; the medians go to "name items_per_second real_time time_unit cpu_time" lines.
+json="$work/bench_steps.json" medians="$work/bench_steps.medians"
+PLTRACK_BENCH_FLIGHT="$work/flight-6s.bin" PLTRACK_DATA_DIR="$data" "$build/bench/bench_steps" \
+  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_min_time=0.2 \
+  --benchmark_out="$json" --benchmark_out_format=json >"$work/bench_steps.log" 2>&1
+awk -F': ' '
+  /^ *"name":/ { gsub(/[",]/, "", $2); name = $2; ips = 0 }
+  /^ *"real_time":/ { gsub(/,/, "", $2); rt = $2 }
+  /^ *"cpu_time":/ { gsub(/,/, "", $2); cpu = $2 }
+  /^ *"time_unit":/ { gsub(/[",]/, "", $2); unit = $2 }
+  /^ *"items_per_second":/ { gsub(/,/, "", $2); ips = $2 }
+  /^ *}/ { if (name ~ /_median$/) { sub(/_median$/, "", name); print name, ips, rt, unit, cpu; name = "" } }
+' "$json" >"$medians"
+
+# median_of "numbers..."
+median_of() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
+
+# One whole-process run: prints "wall_s cpu_s peak_rss_kb" (cpu: user + system).
+one_run() {
+  local bin="$1" be="$2" in="$3"
+  /usr/bin/time -f '%e %U %S %M' -o "$work/time.txt" "$bin" track "$in" --backend "$be" --quiet >/dev/null
+  awk '{printf "%s %.2f %s\n", $1, $2 + $3, $4}' "$work/time.txt"
+}
+events_of() { "$pl" track "$1" --quiet --summary "$work/s.json" >/dev/null && grep -o '"events": [0-9]*' "$work/s.json" | head -1 | grep -o '[0-9]*$'; }
+
+# whole[key]="Mev/s by cpu time, median cpu s, median wall s, max rss kB, events"
+declare -A whole
+measure() {  # measure KEY BIN BACKEND INPUT
+  local walls=() cpus=() rss=0 w c r n
+  n=$(events_of "$4")
+  for _ in $(seq "$runs"); do
+    read -r w c r < <(one_run "$2" "$3" "$4")
+    walls+=("$w")
+    cpus+=("$c")
+    [ "$r" -gt "$rss" ] && rss=$r
+  done
+  w=$(median_of "${walls[@]}")
+  c=$(median_of "${cpus[@]}")
+  whole[$1]="$(awk -v n="$n" -v c="$c" 'BEGIN {printf "%.2f", (c > 0) ? n / c / 1e6 : 0}') $c $w $rss $n"
+}
+for in in "${inputs[@]}"; do
+  for be in "${backends[@]}"; do
+    # Interleaved with the baseline so that both see the same machine load.
+    measure "new $be $in" "$pl" "$be" "$in"
+    if [ -n "$baseline" ]; then measure "old $be $in" "$baseline/pltrack" "$be" "$in"; fi
+  done
+done
+measure "rss6" "$pl" reference "$work/flight-6s.bin"
+read -r _ _ _ rss6 _ <<<"${whole[rss6]}"
+read -r _ _ _ rss60 _ <<<"${whole[new reference $work/flight-60s.bin]}"
+rss_ratio=$(awk -v a="$rss60" -v b="$rss6" 'BEGIN {printf "%.2f", a / b}')
+rss_ok=$(awk -v r="$rss_ratio" 'BEGIN {print (r <= 1.2) ? "yes" : "NO"}')
+
+step() {  # step NAME -> "items_per_second real_time time_unit cpu_time" of the median
+  awk -v n="$1" '$1 == n {print $2, $3, $4, $5}' "$medians"
+}
+ns_per_event() { awk -v r="$1" 'BEGIN {if (r > 0) printf "%.1f", 1e9 / r; else printf "-"}'; }
+meps() { awk -v r="$1" 'BEGIN {if (r > 0) printf "%.2f", r / 1e6; else printf "-"}'; }
+
+{
+  echo "# Performance"
+  echo
+  echo "Generated by \`scripts/bench.sh$([ -n "$baseline" ] && echo " --baseline OLD_BUILD")\` on $(date -u +%Y-%m-%d)."
+  echo "Machine: $cpu, $(nproc) hardware threads (a shared VM: other jobs ran at the same time;"
+  echo "load average before the run: $load_before). Release build, one thread."
+  echo "Benchmarks: medians of 5 repetitions, events/s from the thread's CPU time (Google Benchmark's"
+  echo "default; the machine is shared, so wall time mostly measures the other jobs)."
+  echo "Whole-process runs: medians of $runs runs; events/s from user + system CPU time, wall time beside it."
+  echo
+  echo "## Steps (bench/bench_steps), against the paper's TX2 figures"
+  echo
+  echo "| step | benchmark | M events/s | ns per event | paper (TX2), ns per event |"
+  echo "|---|---|---:|---:|---:|"
+  row() {  # row LABEL BENCH PAPER
+    local ips
+    read -r ips _ _ <<<"$(step "$2")"
+    echo "| $1 | \`$2\` | $(meps "${ips:-0}") | $(ns_per_event "${ips:-0}") | $3 |"
+  }
+  row "filter (§3), AprilTag" BM_Filter/apriltag 276.6
+  row "filter (§3), flight" BM_Filter/flight 276.6
+  row "line addition (§4), 1 line" BM_LineAddition/1 1369.8
+  row "line addition (§4), 64 lines" BM_LineAddition/64 1369.8
+  row "cluster addition (§5), 1 cluster" BM_ClusterAddition/1 744.0
+  row "cluster addition (§5), 64 clusters" BM_ClusterAddition/64 744.0
+  row "cluster creation (§6)" BM_ClusterCreation 585.7
+  row "whole tracker, AprilTag (in memory)" BM_Track/reference/apriltag 3100
+  row "whole tracker, flight (in memory)" BM_Track/reference/flight 3100
+  echo
+  echo "The paper's figures are per event on a Jetson TX2 (one core); ours are on the machine above."
+  echo
+  echo "## Per-event cost against the number of objects present"
+  echo
+  echo "The reference backend finds candidates through a grid (reference/match_index.hpp);"
+  echo "\`*Scan\` tests every object (match_event), for comparison."
+  echo
+  echo "| objects | line addition ns | line, scan ns | cluster addition ns | cluster, scan ns |"
+  echo "|---:|---:|---:|---:|---:|"
+  for n in 1 2 4 8 16 32 64; do
+    cells=""
+    for b in BM_LineAddition BM_LineAdditionScan BM_ClusterAddition BM_ClusterAdditionScan; do
+      read -r ips _ _ <<<"$(step "$b/$n")"
+      cells="$cells | $(ns_per_event "${ips:-0}")"
+    done
+    echo "| $n$cells |"
+  done
+  l1=$(step BM_LineAddition/1 | cut -d' ' -f1) l64=$(step BM_LineAddition/64 | cut -d' ' -f1)
+  c1=$(step BM_ClusterAddition/1 | cut -d' ' -f1) c64=$(step BM_ClusterAddition/64 | cut -d' ' -f1)
+  echo
+  echo "Cost with 64 objects / cost with 1: lines $(awk -v a="$l1" -v b="$l64" 'BEGIN {printf "%.2f", a / b}')x,"
+  echo "clusters $(awk -v a="$c1" -v b="$c64" 'BEGIN {printf "%.2f", a / b}')x (target: at most 2x)."
+  echo
+  echo "## One periodic check (§8)"
+  echo
+  echo "| lines | CPU time per check | M line events/s |"
+  echo "|---:|---:|---:|"
+  for n in 1 4 16 64 256; do
+    read -r ips _ unit cpu <<<"$(step "BM_Check/$n")"
+    echo "| $n | $(awk -v c="${cpu:-0}" 'BEGIN {printf "%.1f", c}') ${unit:-} | $(meps "${ips:-0}") |"
+  done
+  echo
+  echo "## Whole process: \`pltrack track INPUT --backend B --quiet\` (no output files)"
+  echo
+  if [ -n "$baseline" ]; then
+    echo "| input | events | backend | M events/s | CPU s | wall s | peak RSS MB | before: M events/s | speed-up |"
+    echo "|---|---:|---|---:|---:|---:|---:|---:|---:|"
+  else
+    echo "| input | events | backend | M events/s | CPU s | wall s | peak RSS MB |"
+    echo "|---|---:|---|---:|---:|---:|---:|"
+  fi
+  for in in "${inputs[@]}"; do
+    for be in "${backends[@]}"; do
+      read -r e c w r n <<<"${whole[new $be $in]}"
+      line="| $(basename "$in") | $n | $be | $e | $c | $w | $(awk -v r="$r" 'BEGIN {printf "%.1f", r / 1024}') |"
+      if [ -n "$baseline" ]; then
+        read -r oe _ _ _ _ <<<"${whole[old $be $in]}"
+        line="$line $oe | $(awk -v a="$e" -v b="$oe" 'BEGIN {printf "%.2fx", a / b}') |"
+      fi
+      echo "$line"
+    done
+  done
+  echo
+  echo "## Memory"
+  echo
+  echo "Peak RSS, reference backend: 6 s flight $(awk -v r="$rss6" 'BEGIN {printf "%.1f", r / 1024}') MB,"
+  echo "60 s flight $(awk -v r="$rss60" 'BEGIN {printf "%.1f", r / 1024}') MB: ratio $rss_ratio (bound 1.2: met: $rss_ok)."
+  echo
+  echo "## Reproduce"
+  echo
+  echo '```'
+  echo "scripts/bench.sh                      # writes docs/performance.md"
+  echo "scripts/bench.sh --baseline OLD/build # an older build's pltrack beside this one"
+  echo "build-bench/bench/bench_steps --benchmark_filter=BM_Filter"
+  echo '```'
+  if [ -f docs/performance-notes.md ]; then
+    echo
+    cat docs/performance-notes.md
+  fi
+} >"$out"
+echo "bench.sh: wrote $out"
+[ "$rss_ok" = yes ] || { echo "bench.sh: peak RSS ratio $rss_ratio exceeds 1.2" >&2; exit 1; }
