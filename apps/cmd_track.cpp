@@ -5,6 +5,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
+#include "pipeline/params_json.hpp"
 #include "pipeline/track_run.hpp"
 
 namespace pltrack::cli {
@@ -44,13 +45,13 @@ int cmd_track(Args& args) {
   }
   if (auto d = args.value("--device")) {
     try {
-      o.device = std::stoi(*d);
+      o.backend_options.device = std::stoi(*d);
     } catch (const std::logic_error&) {
       throw UsageError("bad --device \"" + *d + "\"");
     }
-    if (o.device < 0) throw UsageError("--device must be >= 0");
+    if (o.backend_options.device < 0) throw UsageError("--device must be >= 0");
   }
-  o.kernels_dir = args.value("--kernels-dir").value_or("");
+  o.backend_options.kernels_dir = args.value("--kernels-dir").value_or("");
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");
@@ -65,7 +66,8 @@ int cmd_track(Args& args) {
                  o.input.c_str(), static_cast<unsigned long long>(f.events),
                  static_cast<unsigned long long>(f.passed_filter), static_cast<unsigned long long>(f.lines_with_id),
                  f.mean_lifetime_s, f.median_lifetime_s, f.wall_s, f.events_per_s, o.backend.c_str());
-    if (!f.backend_members.empty()) std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), f.backend_members.c_str());
+    if (!f.backend_figures.empty())
+      std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), figures_text(f.backend_figures).c_str());
   }
   return 0;
 }
@@ -73,7 +75,10 @@ int cmd_track(Args& args) {
 int cmd_params(Args& args) {
   const Params p = take_params(args);
   args.positionals(0, 0);
-  for (const ParamInfo& i : list_params(p)) std::printf("%-26s %-10s %s\n", i.name.c_str(), i.value.c_str(), i.help.c_str());
+  for (const ParamInfo& i : list_params(p)) {
+    std::printf("%-26s %-10s %s%s%s%s\n", i.name.c_str(), i.value.c_str(), i.help.c_str(), i.range.empty() ? "" : " [",
+                i.range.c_str(), i.range.empty() ? "" : "]");
+  }
   return 0;
 }
 

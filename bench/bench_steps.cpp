@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "pipeline/track_run.hpp"
+#include "pipeline/backends.hpp"
 #include "reference/match_index.hpp"
 #include "reference/reference_backend.hpp"
 #include "sim/sim_run.hpp"
@@ -222,9 +222,10 @@ void BM_Track(benchmark::State& state, const std::string& backend, const std::st
   const bench::Recording* rec = input(name);
   if (!rec) return state.SkipWithError("input not found (set PLTRACK_DATA_DIR)");
   const Params params;
+  static BackendFactory factory;  // keeps the OpenCL runtime (compiled kernels) across runs
   std::uint64_t ids = 0;
   for (auto _ : state) {
-    Tracker t(rec->sensor, params, make_backend(backend, rec->sensor, params, TrackOptions{}), nullptr);
+    Tracker t(rec->sensor, params, factory.make(backend, rec->sensor, params), nullptr);
     t.push(rec->events);
     t.finish();
     ids = t.core().counts().ids_given;

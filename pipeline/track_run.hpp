@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "core/batching.hpp"
 #include "io/reader.hpp"
+#include "pipeline/backends.hpp"
 #include "tracker/backend.hpp"
 #include "tracker/params.hpp"
 
@@ -18,9 +21,8 @@ struct TrackOptions {
   io::ReaderOptions reader;
   Params params;
   std::string backend = "reference";
-  std::size_t batch = 1 << 16;  // max events per microbatch
-  int device = -1;              // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
-  std::string kernels_dir;      // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
+  std::size_t batch = kDefaultMicrobatch;  // max events per microbatch (core/batching.hpp)
+  BackendOptions backend_options;
   std::string tracks_path;      // empty: not written
   std::string labels_path;
   std::string summary_path;
@@ -36,13 +38,11 @@ struct TrackFigures {
   double events_per_s = 0;
   std::uint64_t track_rows = 0;
   std::string summary_json;  // what --summary writes
-  std::string backend_members;  // the backend's own summary members (JSON "k": v, ...), or empty
+  std::vector<BackendFigure> backend_figures;  // the backend's own figures (also in the summary)
 };
 
-// Builds a backend by name: "reference", or "opencl" where it is built in.
-// Throws std::invalid_argument for an unknown name.
-std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
-                                      const TrackOptions& options);
+// The backend's figures as one line of text, "name=value, ..." (the CLI's stderr line).
+std::string figures_text(const std::vector<BackendFigure>& figures);
 
 TrackFigures run_track(const TrackOptions& options);
 
