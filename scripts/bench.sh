@@ -59,7 +59,7 @@ awk -F': ' '
   /^ *"cpu_time":/ { gsub(/,/, "", $2); cpu = $2 }
   /^ *"time_unit":/ { gsub(/[",]/, "", $2); unit = $2 }
   /^ *"items_per_second":/ { gsub(/,/, "", $2); ips = $2 }
-  /^ *}/ { if (name ~ /_median$/) { sub(/_median$/, "", name); print name, ips, rt, unit, cpu; name = "" } }
+  /^ *}/ { if (name ~ /_median$/) { sub(/_median$/, "", name); sub(/\/process_time$/, "", name); print name, ips, rt, unit, cpu; name = "" } }
 ' "$json" >"$medians"
 
 # median_of "numbers..."
