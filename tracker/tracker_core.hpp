@@ -13,6 +13,7 @@
 #include "core/events.hpp"
 #include "tracker/objects.hpp"
 #include "tracker/params.hpp"
+#include "tracker/runs.hpp"
 #include "tracker/surface.hpp"
 
 namespace pltrack {
@@ -105,7 +106,8 @@ class TrackerCore {
   void emit_tracks(Micros now);
   void compact_clusters();
   void remove_lines(const std::vector<bool>& remove);
-  std::int64_t connected_run(Line& line, Micros now, int max_empty, bool keep_run);
+  BinRun connected_run(const Line& line, Micros now, int max_empty);
+  void keep_run(Line& line, const BinRun& run);
 
   SensorSize sensor_;
   Params params_;
@@ -130,8 +132,8 @@ class TrackerCore {
 
   // Scratch, reused so that the per-event and per-tick paths do not allocate.
   std::vector<ChainCell> chain_;
-  std::vector<double> projections_;
-  std::vector<std::int64_t> bins_;
+  std::vector<std::int64_t> bins_;        // of a line's events, in time order (connected_run)
+  std::vector<std::int64_t> run_scratch_;
 };
 
 }  // namespace pltrack
