@@ -16,6 +16,7 @@ option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PLTRACK_BUILD_TESTS "Build the tests" ON)
 option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
+option(PLTRACK_TBB "Build the oneTBB backend (tbb/) when oneTBB is found" ON)
 
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
@@ -42,6 +43,14 @@ add_subdirectory(reference)  # the scalar backend
 if(PLTRACK_OPENCL)
   find_package(OpenCL REQUIRED)  # -DPLTRACK_OPENCL=OFF builds without the opencl backend
   add_subdirectory(host)
+endif()
+if(PLTRACK_TBB)
+  find_package(TBB CONFIG)  # libtbb-dev; without it the tbb backend is left out
+  if(TBB_FOUND)
+    add_subdirectory(tbb)
+  else()
+    message(STATUS "oneTBB not found: building without the tbb backend")
+  endif()
 endif()
 add_subdirectory(pipeline)
 add_subdirectory(sim)

@@ -42,6 +42,15 @@ int cmd_track(Args& args) {
       throw UsageError("bad --batch \"" + *b + "\"");
     }
   }
+  if (auto t = args.value("--threads")) {
+    try {
+      o.threads = std::stoi(*t);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --threads \"" + *t + "\"");
+    }
+    if (o.threads < 1) throw UsageError("--threads must be >= 1");
+    if (o.backend != "tbb") throw UsageError("--threads applies to --backend tbb only");
+  }
   if (auto d = args.value("--device")) {
     try {
       o.device = std::stoi(*d);

@@ -13,10 +13,12 @@ namespace {
 const Command kCommands[] = {
     {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
      "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
-    {"track", "pltrack track FILE [--sensor S] [--backend reference|opencl] [--batch N] [--device N] "
+    {"track", "pltrack track FILE [--sensor S] [--backend reference|tbb|opencl] [--batch N] [--threads N] [--device N] "
               "[--kernels-dir DIR] [--no-hibernation] [--params F.json] "
               "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
-     "run the line tracker over an event file", cmd_track},
+     "run the line tracker over an event file (--threads N: the tbb backend's threads, default every hardware "
+     "thread)",
+     cmd_track},
     {"params", "pltrack params [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
     {"simulate", "pltrack simulate SCENARIO [--seed N] [--duration S] [--sensor WxH] [--set name=value]... "

@@ -7,3 +7,6 @@ target_link_libraries(pltrack_pipeline PUBLIC pltrack_tracker pltrack_reference 
 if(TARGET pltrack_opencl)
   target_link_libraries(pltrack_pipeline PUBLIC pltrack_opencl)  # defines PLTRACK_HAVE_OPENCL
 endif()
+if(TARGET pltrack_tbb)
+  target_link_libraries(pltrack_pipeline PUBLIC pltrack_tbb)  # defines PLTRACK_HAVE_TBB
+endif()

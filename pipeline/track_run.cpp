@@ -11,12 +11,34 @@
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/opencl_backend.hpp"
 #endif
+#ifdef PLTRACK_HAVE_TBB
+#include "tbb/feed.hpp"
+#include "tbb/tbb_backend.hpp"
+#endif
 
 namespace pltrack {
+
+std::string available_backends() {
+  std::string names = "reference";
+#ifdef PLTRACK_HAVE_TBB
+  names += ", tbb";
+#endif
+#ifdef PLTRACK_HAVE_OPENCL
+  names += ", opencl";
+#endif
+  return names;
+}
 
 std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
                                       const TrackOptions& options) {
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
+#ifdef PLTRACK_HAVE_TBB
+  if (name == "tbb") {
+    TbbOptions to;
+    to.threads = options.threads;
+    return std::make_unique<TbbBackend>(sensor, params, to);
+  }
+#endif
 #ifdef PLTRACK_HAVE_OPENCL
   if (name == "opencl") {
     opencl::RuntimeOptions ro;
@@ -24,11 +46,8 @@ std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor
     ro.kernels_dir = options.kernels_dir;
     return std::make_unique<opencl::OpenClBackend>(opencl::make_runtime(ro), sensor, params);
   }
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference, opencl)");
-#else
-  (void)options;
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference; built without OpenCL)");
 #endif
+  throw std::invalid_argument("unknown backend \"" + name + "\" (available: " + available_backends() + ")");
 }
 
 namespace {
@@ -78,13 +97,23 @@ TrackFigures run_track(const TrackOptions& o) {
   auto reader = io::open_events(o.input, o.reader);
   const SensorSize sensor = reader->sensor();
   RunRecorder recorder(o.tracks_path, o.labels_path);
-  Tracker tracker(sensor, o.params, make_backend(o.backend, sensor, o.params, o), &recorder, o.batch);
+  std::unique_ptr<Backend> backend = make_backend(o.backend, sensor, o.params, o);
+  Backend* const driven = backend.get();
+  Tracker tracker(sensor, o.params, std::move(backend), &recorder, o.batch);
 
   // Wall time is measured around the algorithm, never used inside it.
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
   const std::size_t read_size = std::max<std::size_t>(o.batch, 1 << 16);
-  while (reader->next_batch(batch, read_size)) tracker.push(batch);
+#ifdef PLTRACK_HAVE_TBB
+  if (auto* tbb_backend = dynamic_cast<TbbBackend*>(driven)) {
+    feed_pipelined(*reader, tracker, *tbb_backend, read_size);  // decoding and filtering overlap tracking
+  } else
+#endif
+  {
+    (void)driven;
+    while (reader->next_batch(batch, read_size)) tracker.push(batch);
+  }
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -19,6 +19,7 @@ struct TrackOptions {
   Params params;
   std::string backend = "reference";
   std::size_t batch = 1 << 16;  // max events per microbatch
+  int threads = 0;              // tbb backend: worker threads (0: every hardware thread)
   int device = -1;              // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;      // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
   std::string tracks_path;      // empty: not written
@@ -39,7 +40,10 @@ struct TrackFigures {
   std::string backend_members;  // the backend's own summary members (JSON "k": v, ...), or empty
 };
 
-// Builds a backend by name: "reference", or "opencl" where it is built in.
+// The backend names of this build, comma-separated: "reference, tbb, opencl".
+std::string available_backends();
+
+// Builds a backend by name: "reference", or "tbb" / "opencl" where built in.
 // Throws std::invalid_argument for an unknown name.
 std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
                                       const TrackOptions& options);

@@ -89,11 +89,14 @@ std::vector<Case> cases() {
 }
 
 std::vector<std::string> backends() {
-#ifdef PLTRACK_HAVE_OPENCL
-  return {"reference", "opencl"};
-#else
-  return {"reference"};
+  std::vector<std::string> names = {"reference"};
+#ifdef PLTRACK_HAVE_TBB
+  names.push_back("tbb");
 #endif
+#ifdef PLTRACK_HAVE_OPENCL
+  names.push_back("opencl");
+#endif
+  return names;
 }
 
 // name -> "tracks=... labels=... summary=..."

@@ -1,0 +1,133 @@
+#include "tbb/match_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pltrack {
+namespace {
+
+// Beyond this magnitude the grid gives no bound (the object goes into every
+// cell); below it the double rounding of the tests is under 1e-8 px, far
+// inside the margins.
+constexpr double kBig = 1e7;
+double widen(double v) { return v * (1 + 1e-6) + 1e-3; }
+
+}  // namespace
+
+MatchGrid::MatchGrid(SensorSize sensor, const Params& params, int cell_px)
+    : sensor_(sensor), line_distance_(params.line_add_distance_px), cluster_distance_(params.cluster_add_distance_px),
+      cell_px_(std::max(1, cell_px)) {
+  grid_w_ = (sensor.width + cell_px_ - 1) / cell_px_;
+  grid_h_ = (sensor.height + cell_px_ - 1) / cell_px_;
+}
+
+MatchGrid::Region MatchGrid::line_region(const LineGeom& g) const {
+  // m(t) moves linearly, so over [t0, t1] it stays on the segment between
+  // its two ends: b < reach keeps e within reach of that segment's box, and
+  // a < distance keeps u . e within distance of u . m.
+  const Point2 a = line_midpoint(g, t0_), b = line_midpoint(g, t1_);
+  const double h = widen(g.reach), d = widen(line_distance_);
+  const double sa = g.ux * a.x + g.uy * a.y, sb = g.ux * b.x + g.uy * b.y;
+  Region r{std::min(a.x, b.x) - h, std::max(a.x, b.x) + h, std::min(a.y, b.y) - h, std::max(a.y, b.y) + h,
+           g.ux, g.uy, std::min(sa, sb) - d, std::max(sa, sb) + d, false};
+  for (const double v : {a.x, a.y, b.x, b.y, h, sa, sb}) {
+    if (!(std::fabs(v) < kBig)) r.everywhere = true;
+  }
+  return r;
+}
+
+MatchGrid::Region MatchGrid::cluster_region(const ClusterGeom& g) const {
+  const double h = widen(g.max_center_distance), d = widen(cluster_distance_);
+  const double s = g.kx * g.cx + g.ky * g.cy;
+  Region r{g.cx - h, g.cx + h, g.cy - h, g.cy + h, g.kx, g.ky, s - d, s + d, false};
+  for (const double v : {g.cx, g.cy, h, s}) {
+    if (!(std::fabs(v) < kBig)) r.everywhere = true;
+  }
+  return r;
+}
+
+void MatchGrid::cover(const Region& r, std::int32_t object, std::vector<Hit>& out) const {
+  const std::uint32_t ncells = static_cast<std::uint32_t>(grid_w_ * grid_h_);
+  if (r.everywhere) {
+    for (std::uint32_t c = 0; c < ncells; ++c) out.push_back({c, object});
+    return;
+  }
+  // Events have integer coordinates in [0, width) x [0, height).
+  const double bx0 = std::max(r.x0, 0.0), bx1 = std::min(r.x1, sensor_.width - 1.0);
+  const double by0 = std::max(r.y0, 0.0), by1 = std::min(r.y1, sensor_.height - 1.0);
+  if (!(bx0 <= bx1 && by0 <= by1)) return;
+  const double s = cell_px_;
+  const int cy0 = static_cast<int>(by0) / cell_px_, cy1 = static_cast<int>(by1) / cell_px_;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    // The slab's x range over this row of cells, one px wider for rounding.
+    double xa = bx0, xb = bx1;
+    if (std::fabs(r.ux) > 1e-6) {
+      const double ya = r.uy * std::max(by0, cy * s), yb = r.uy * std::min(by1, cy * s + s - 1);
+      double p = (r.lo - std::max(ya, yb)) / r.ux, q = (r.hi - std::min(ya, yb)) / r.ux;
+      if (p > q) std::swap(p, q);
+      xa = std::max(xa, p - 1.0);
+      xb = std::min(xb, q + 1.0);
+    }
+    if (!(xa <= xb)) continue;
+    const int cx0 = static_cast<int>(xa) / cell_px_, cx1 = static_cast<int>(xb) / cell_px_;
+    for (int cx = cx0; cx <= cx1; ++cx) out.push_back({static_cast<std::uint32_t>(cy * grid_w_ + cx), object});
+  }
+}
+
+void MatchGrid::index(std::vector<Hit>& hits, Cells& cells) const {
+  // A counting sort by cell, stable: objects stay in ascending order in each cell.
+  const std::size_t ncells = static_cast<std::size_t>(grid_w_) * grid_h_;
+  cells.begin.assign(ncells + 1, 0);
+  for (const Hit& h : hits) ++cells.begin[h.cell + 1];
+  for (std::size_t c = 0; c < ncells; ++c) cells.begin[c + 1] += cells.begin[c];
+  cells.items.resize(hits.size());
+  std::vector<std::uint32_t>& at = cells.begin;  // advanced while filling, restored below
+  for (const Hit& h : hits) cells.items[at[h.cell]++] = h.object;
+  for (std::size_t c = ncells; c > 0; --c) at[c] = at[c - 1];
+  at[0] = 0;
+}
+
+void MatchGrid::build(const TrackerCore& core, Micros t0, Micros t1) {
+  t0_ = t0;
+  t1_ = t1;
+  const auto& lines = core.lines();
+  lines_.clear();
+  hits_.clear();
+  for (std::size_t j = 0; j < lines.size(); ++j) {
+    lines_.push_back(lines[j].geom);
+    if (lines[j].geom.matchable) cover(line_region(lines[j].geom), static_cast<std::int32_t>(j), hits_);
+  }
+  index(hits_, line_cells_);
+  const auto& clusters = core.clusters();
+  clusters_.clear();
+  hits_.clear();
+  for (std::size_t j = 0; j < clusters.size(); ++j) {
+    clusters_.push_back(clusters[j].geom);
+    if (clusters[j].alive && clusters[j].geom.valid) {
+      cover(cluster_region(clusters[j].geom), static_cast<std::int32_t>(j), hits_);
+    }
+  }
+  index(hits_, cluster_cells_);
+}
+
+SnapVerdict MatchGrid::match(const Event& e, std::vector<int>& out) const {
+  SnapVerdict v;
+  const double ex = e.x, ey = e.y;
+  const std::size_t cell = cell_of(e);
+  for (std::uint32_t k = line_cells_.begin[cell]; k < line_cells_.begin[cell + 1]; ++k) {
+    const int j = line_cells_.items[k];
+    if (!line_matches(lines_[static_cast<std::size_t>(j)], ex, ey, e.t, line_distance_)) continue;
+    if (++v.line_matches == 1) v.line = j;
+    if (v.line_matches == 2) return v;
+  }
+  if (v.line_matches == 1) return v;
+  v.clusters = static_cast<std::uint32_t>(out.size());
+  for (std::uint32_t k = cluster_cells_.begin[cell]; k < cluster_cells_.begin[cell + 1]; ++k) {
+    const int j = cluster_cells_.items[k];
+    if (cluster_matches(clusters_[static_cast<std::size_t>(j)], ex, ey, cluster_distance_)) out.push_back(j);
+  }
+  v.n_clusters = static_cast<std::uint32_t>(out.size()) - v.clusters;
+  return v;
+}
+
+}  // namespace pltrack

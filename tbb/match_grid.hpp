@@ -1,0 +1,79 @@
+// The match step (spec §4, §5) of one event against a frozen copy of the
+// tracker's lines and clusters, found through a grid of candidate lists.
+// Worker threads read only this copy, never the tracker, so the commit may
+// change the tracker while they run. The tests are the reference's own double
+// functions (line_matches, cluster_matches); the grid only skips objects that
+// cannot match, with margins far above the double rounding of the tests.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/events.hpp"
+#include "tracker/match.hpp"
+#include "tracker/tracker_core.hpp"
+
+namespace pltrack {
+
+// One event's verdict against the copy.
+struct SnapVerdict {
+  std::int32_t line = -1;       // the first matching line, when line_matches >= 1
+  std::int32_t line_matches = 0;  // saturated at 2
+  std::uint32_t clusters = 0;   // offset of its matching clusters in the caller's list
+  std::uint32_t n_clusters = 0;   // only when line_matches == 0
+};
+
+class MatchGrid {
+ public:
+  MatchGrid(SensorSize sensor, const Params& params, int cell_px = 16);
+
+  // Copies every line and every live cluster of core, for events with
+  // times in [t0, t1] (the lines move with time).
+  void build(const TrackerCore& core, Micros t0, Micros t1);
+
+  // How many of core's lines / clusters the copy holds: [0, lines()), [0, clusters()).
+  std::size_t lines() const { return lines_.size(); }
+  std::size_t clusters() const { return clusters_.size(); }
+  bool covers(Micros t) const { return t >= t0_ && t <= t1_; }
+
+  // Lines in index order (count saturated at 2, the first index); when none
+  // matches, the matching clusters (alive at build time) appended to `out`
+  // in ascending order.
+  SnapVerdict match(const Event& e, std::vector<int>& out) const;
+
+ private:
+  // What can match an object: a box and a slab lo <= u . p <= hi.
+  struct Region {
+    double x0, x1, y0, y1;
+    double ux, uy, lo, hi;
+    bool everywhere;
+  };
+  struct Hit {
+    std::uint32_t cell;
+    std::int32_t object;
+  };
+  // Candidate lists in compressed rows: cell c holds items[begin[c], begin[c + 1]).
+  struct Cells {
+    std::vector<std::uint32_t> begin;
+    std::vector<std::int32_t> items;
+  };
+  Region line_region(const LineGeom& g) const;
+  Region cluster_region(const ClusterGeom& g) const;
+  void cover(const Region& r, std::int32_t object, std::vector<Hit>& out) const;
+  void index(std::vector<Hit>& hits, Cells& cells) const;
+  std::size_t cell_of(const Event& e) const {
+    return static_cast<std::size_t>(e.y / cell_px_) * static_cast<std::size_t>(grid_w_) + e.x / cell_px_;
+  }
+
+  SensorSize sensor_;
+  double line_distance_, cluster_distance_;
+  int cell_px_, grid_w_, grid_h_;
+  Micros t0_ = 0, t1_ = -1;
+  std::vector<LineGeom> lines_;
+  std::vector<ClusterGeom> clusters_;
+  Cells line_cells_, cluster_cells_;
+  std::vector<Hit> hits_;
+};
+
+}  // namespace pltrack

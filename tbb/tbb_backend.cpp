@@ -1,0 +1,205 @@
+#include "tbb/tbb_backend.hpp"
+
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/task_group.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "io/json_writer.hpp"
+
+namespace pltrack {
+namespace {
+
+int resolve_threads(int requested) {
+  return requested > 0 ? requested : std::max(1, oneapi::tbb::info::default_concurrency());
+}
+
+}  // namespace
+
+// One match task's events and results. `state` hands the results from the
+// worker that matched them to the committer: 0 free, 1 claimed, 2 matched.
+struct TbbBackend::Chunk {
+  std::size_t begin = 0, end = 0;
+  std::vector<SnapVerdict> verdicts;  // by event, valid for events that passed the filter
+  std::vector<int> clusters;          // the verdicts' cluster lists
+  std::atomic<int> state{0};
+};
+
+TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions& options)
+    : params_(params),
+      options_(options),
+      threads_(resolve_threads(options.threads)),
+      pool_(threads_ > oneapi::tbb::info::default_concurrency()
+                ? std::optional<oneapi::tbb::global_control>(std::in_place,
+                                                             oneapi::tbb::global_control::max_allowed_parallelism,
+                                                             static_cast<std::size_t>(threads_))
+                : std::nullopt),
+      arena_(threads_),
+      filter_(sensor, params, options.tile_px),
+      grid_(sensor, params, options.cell_px) {
+  params_.validate();
+  if (options_.chunk == 0) throw std::invalid_argument("TbbBackend: chunk must be >= 1");
+}
+
+TbbBackend::~TbbBackend() = default;
+
+void TbbBackend::prepare(const EventBatch& events) {
+  if (ahead_ != nullptr) {
+    if (ahead_->size() != events.size()) throw std::logic_error("TbbBackend: verdicts filtered ahead for another batch");
+    pass_ = ahead_;
+    ahead_ = nullptr;
+    return;
+  }
+  filter_ahead(events, own_pass_);
+  pass_ = &own_pass_;
+}
+
+void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass) {
+  arena_.execute([&] { filter_.run(events, pass); });
+}
+
+void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
+  // Within a tick interval objects are only appended (ticks compact and
+  // refit), so the grid stays valid for the objects it holds.
+  if (have_grid_ && core.snapshot_epoch() == grid_epoch_) {
+    const std::size_t fresh = (core.lines().size() - grid_.lines()) + (core.clusters().size() - grid_.clusters());
+    if (fresh <= options_.max_new_objects) return;
+  }
+  // Every later event of this interval is at or after t_first and before the next tick.
+  grid_.build(core, t_first, core.next_tick() - 1);
+  have_grid_ = true;
+  grid_epoch_ = core.snapshot_epoch();
+  ++counters_.grid_builds;
+}
+
+void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
+  c.verdicts.resize(c.end - c.begin);
+  c.clusters.clear();
+  const std::vector<std::uint8_t>& pass = *pass_;
+  for (std::size_t i = c.begin; i < c.end; ++i) {
+    if (pass[i]) c.verdicts[i - c.begin] = grid_.match(ev[i], c.clusters);
+  }
+}
+
+MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv,
+                                  const int* snap_clusters) {
+  // What match_event would give on the current state: the grid's lines in
+  // index order, then the lines created after it; when no line matches, its
+  // clusters that are still alive, then the clusters created after it.
+  MatchVerdict v;
+  v.line_matches = sv.line_matches;
+  v.line = sv.line;
+  const double ex = e.x, ey = e.y;
+  const auto& lines = core.lines();
+  for (std::size_t j = grid_.lines(); j < lines.size() && v.line_matches < 2; ++j) {
+    ++counters_.new_object_tests;
+    if (line_matches(lines[j].geom, ex, ey, e.t, params_.line_add_distance_px) && ++v.line_matches == 1) {
+      v.line = static_cast<int>(j);
+    }
+  }
+  if (v.line_matches >= 1) return v;
+  cluster_list_.clear();
+  const auto& clusters = core.clusters();
+  for (std::uint32_t k = 0; k < sv.n_clusters; ++k) {
+    const int j = snap_clusters[k];
+    if (clusters[static_cast<std::size_t>(j)].alive) cluster_list_.push_back(j);  // not merged or promoted meanwhile
+  }
+  for (std::size_t j = grid_.clusters(); j < clusters.size(); ++j) {
+    if (!clusters[j].alive) continue;
+    ++counters_.new_object_tests;
+    if (cluster_matches(clusters[j].geom, ex, ey, params_.cluster_add_distance_px)) {
+      cluster_list_.push_back(static_cast<int>(j));
+    }
+  }
+  v.clusters = cluster_list_.data();
+  v.n_clusters = static_cast<int>(cluster_list_.size());
+  return v;
+}
+
+void TbbBackend::commit_chunk(const EventBatch& ev, const Chunk& c, TrackerCore& core) {
+  const std::vector<std::uint8_t>& pass = *pass_;
+  for (std::size_t i = c.begin; i < c.end; ++i) {
+    const Event e = ev[i];
+    if (!pass[i]) {
+      core.commit_rejected(e);
+      continue;
+    }
+    const SnapVerdict& sv = c.verdicts[i - c.begin];
+    core.commit_filtered(e, complete(core, e, sv, c.clusters.data() + sv.clusters));
+  }
+}
+
+void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
+  if (begin >= end) return;
+  if (pass_ == nullptr || pass_->size() != ev.size()) throw std::logic_error("TbbBackend: process() before prepare()");
+  sync_grid(core, ev.t[begin]);
+  if (!grid_.covers(ev.t[begin]) || !grid_.covers(ev.t[end - 1])) {
+    throw std::logic_error("TbbBackend: a microbatch crosses a refit tick");
+  }
+  const std::size_t n = end - begin;
+  const std::size_t nchunks = (n + options_.chunk - 1) / options_.chunk;
+  while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());
+  for (std::size_t j = 0; j < nchunks; ++j) {
+    Chunk& c = *chunks_[j];
+    c.begin = begin + j * options_.chunk;
+    c.end = std::min(end, c.begin + options_.chunk);
+    c.state.store(0, std::memory_order_relaxed);
+  }
+  counters_.match_chunks += nchunks;
+
+  // Workers match chunks ahead of the committer, which commits them in order
+  // and matches itself any chunk no worker has claimed yet, so it never waits
+  // for a task that has not started (and one thread does everything alone).
+  auto claim = [](Chunk& c) {
+    int free = 0;
+    return c.state.compare_exchange_strong(free, 1, std::memory_order_acq_rel);
+  };
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto worker = [&] {
+    for (std::size_t j; !stop.load(std::memory_order_relaxed) && (j = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
+      Chunk& c = *chunks_[j];
+      if (!claim(c)) continue;
+      match_chunk(ev, c);
+      c.state.store(2, std::memory_order_release);
+    }
+  };
+  const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
+  arena_.execute([&] {
+    oneapi::tbb::task_group tasks;
+    for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
+    try {
+      for (std::size_t j = 0; j < nchunks; ++j) {
+        Chunk& c = *chunks_[j];
+        if (claim(c)) {
+          match_chunk(ev, c);
+          ++counters_.chunks_by_committer;
+        } else {
+          while (c.state.load(std::memory_order_acquire) != 2) std::this_thread::yield();
+        }
+        commit_chunk(ev, c, core);
+      }
+    } catch (...) {
+      stop.store(true);
+      tasks.wait();
+      throw;
+    }
+    tasks.wait();
+  });
+}
+
+std::string TbbBackend::summary_members() const {
+  // Only figures that do not depend on the schedule.
+  io::JsonObject j;
+  j.add("tbb_threads", threads_)
+      .add("tbb_filter_tiles", filter_.tiles())
+      .add("tbb_grid_builds", counters_.grid_builds)
+      .add("tbb_match_chunks", counters_.match_chunks)
+      .add("tbb_new_object_tests", counters_.new_object_tests);
+  const std::string s = j.str();
+  return s.substr(1, s.size() - 2);
+}
+
+}  // namespace pltrack

@@ -1,0 +1,9 @@
+if(TARGET pltrack_tbb)
+  pltrack_add_test(test_tbb
+    SOURCES
+      test_tile_filter.cpp
+      test_match_grid.cpp
+      test_identity.cpp
+      test_cli.cpp
+    LIBS pltrack_tbb pltrack_pipeline pltrack_sim)
+endif()

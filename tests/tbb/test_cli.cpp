@@ -1,0 +1,62 @@
+// pltrack track --backend tbb [--threads N]: the reference's bytes, the
+// backend's figures in the summary, clear usage errors.
+#include <gtest/gtest.h>
+
+#include "tests/support/cli.hpp"
+
+namespace pltrack {
+namespace {
+
+TEST(TbbCli, TrackWithTheTbbBackendGivesTheReferenceBytes) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
+  test::TempDir tmp;
+  const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
+  const auto a = test::run_cli("track " + in + " --batch 777 --tracks " + tmp.file("a.csv") + " --labels " + tmp.file("a.lab"), tmp);
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto b = test::run_cli("track " + in + " --backend tbb --threads 2 --batch 777 --tracks " + tmp.file("b.csv") +
+                                   " --labels " + tmp.file("b.lab") + " --summary " + tmp.file("b.json"),
+                               tmp);
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.err.find("tbb_threads"), std::string::npos) << "the backend's figures are printed: " << b.err;
+  EXPECT_TRUE(test::read_file(tmp.file("a.csv")) == test::read_file(tmp.file("b.csv")));
+  EXPECT_TRUE(test::read_file(tmp.file("a.lab")) == test::read_file(tmp.file("b.lab")));
+  const std::string summary = test::read_file(tmp.file("b.json"));
+  EXPECT_NE(summary.find("\"backend\": \"tbb\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"tbb_threads\": 2"), std::string::npos) << summary;
+}
+
+TEST(TbbCli, ThreadsDefaultsToEveryHardwareThread) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
+  test::TempDir tmp;
+  const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
+  const auto r = test::run_cli("track " + in + " --backend tbb --summary " + tmp.file("s.json"), tmp);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = test::read_file(tmp.file("s.json"));
+  EXPECT_EQ(summary.find("\"tbb_threads\": 0"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"tbb_threads\": "), std::string::npos) << summary;
+}
+
+TEST(TbbCli, BadThreadsFailClearly) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
+  test::TempDir tmp;
+  const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
+  for (const char* bad : {"--backend tbb --threads 0", "--backend tbb --threads x", "--threads 2"}) {
+    const auto r = test::run_cli("track " + in + " " + bad, tmp);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--threads"), std::string::npos) << bad << ": " << r.err;
+  }
+  const auto u = test::run_cli("track " + in + " --backend nope", tmp);
+  EXPECT_NE(u.code, 0);
+  EXPECT_NE(u.err.find("tbb"), std::string::npos) << "the error lists the tbb backend: " << u.err;
+}
+
+TEST(TbbCli, HelpNamesTheOptions) {
+  test::TempDir tmp;
+  const auto r = test::run_cli("track --help", tmp);
+  const std::string text = r.out + r.err;
+  EXPECT_NE(text.find("--threads N"), std::string::npos) << text;
+  EXPECT_NE(text.find("tbb"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace pltrack
