@@ -12,3 +12,7 @@ endfunction()
 pltrack_add_bench(bench_reference SOURCES bench_reference.cpp LIBS pltrack_reference pltrack_io)
 # Both backends side by side (scripts/bench-backends.sh); the opencl one where it is built.
 pltrack_add_bench(bench_backends SOURCES bench_backends.cpp LIBS pltrack_pipeline pltrack_sim)
+if(TARGET pltrack_tbb)
+  # Whole runs, reference vs tbb at each thread count (scripts/bench-tbb.sh).
+  pltrack_add_bench(bench_tbb SOURCES bench_tbb.cpp LIBS pltrack_pipeline)
+endif()

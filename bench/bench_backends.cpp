@@ -27,6 +27,9 @@
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/opencl_backend.hpp"
 #endif
+#ifdef PLTRACK_HAVE_TBB
+#include "tbb/tbb_backend.hpp"
+#endif
 
 namespace pltrack {
 namespace {
@@ -79,6 +82,9 @@ void run_track(benchmark::State& state, const Context& ctx, const Input& in, con
       ocl = b.get();
       be = std::move(b);
     }
+#endif
+#ifdef PLTRACK_HAVE_TBB
+    if (backend == "tbb") be = std::make_unique<TbbBackend>(in.rec.sensor, params);  // every hardware thread
 #endif
     if (!be) be = std::make_unique<ReferenceBackend>(in.rec.sensor, params);
     Tracker t(in.rec.sensor, params, std::move(be), nullptr, batch);
@@ -201,6 +207,9 @@ int main(int argc, char** argv) {
 #endif
 
   std::vector<std::string> backends = {"reference"};
+#ifdef PLTRACK_HAVE_TBB
+  backends.push_back("tbb");  // its rows are in the console output; bench_tbb has the thread scaling
+#endif
 #ifdef PLTRACK_HAVE_OPENCL
   backends.push_back("opencl");
 #endif

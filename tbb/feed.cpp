@@ -1,5 +1,7 @@
 #include "tbb/feed.hpp"
 
+#include "tbb/handoff.hpp"
+
 #include <oneapi/tbb/parallel_pipeline.h>
 
 #include <vector>
@@ -16,6 +18,14 @@ struct Slot {
 // Decoding, filtering, tracking: one batch each, the next one queued.
 constexpr std::size_t kSlots = 4;
 
+// A stage hands its batch and its own state to the next stage, or to its
+// next run, which may be on another thread: for TSan both are hand-overs.
+void stage_begins() { handoff::begin_task(); }
+void stage_ends() {
+  handoff::end_task();
+  handoff::joined();
+}
+
 }  // namespace
 
 void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size) {
@@ -26,29 +36,35 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
   using oneapi::tbb::filter_mode;
   using oneapi::tbb::flow_control;
   using oneapi::tbb::make_filter;
-  backend.arena().execute([&] {
-    oneapi::tbb::parallel_pipeline(
-        kSlots,
-        make_filter<void, Slot*>(filter_mode::serial_in_order,
-                                 [&](flow_control& fc) -> Slot* {
-                                   Slot& s = slots[next++ % kSlots];
-                                   if (!reader.next_batch(s.events, read_size)) {
-                                     fc.stop();
-                                     return nullptr;
-                                   }
-                                   return &s;
-                                 }) &
-            make_filter<Slot*, Slot*>(filter_mode::serial_in_order,
-                                      [&](Slot* s) {
-                                        backend.filter_ahead(s->events, s->pass);
-                                        return s;
-                                      }) &
-            make_filter<Slot*, void>(filter_mode::serial_in_order, [&](Slot* s) {
-              if (s->events.empty()) return;  // push() would not take the verdicts
-              backend.use_verdicts(&s->pass);
-              tracker.push(s->events);
-            }));
-  });
+  const auto read = [&](flow_control& fc) -> Slot* {
+    stage_begins();
+    Slot& s = slots[next++ % kSlots];
+    const bool more = reader.next_batch(s.events, read_size);
+    stage_ends();
+    if (!more) fc.stop();
+    return more ? &s : nullptr;
+  };
+  const auto filter = [&](Slot* s) {
+    stage_begins();
+    backend.filter_ahead(s->events, s->pass);
+    stage_ends();
+    return s;
+  };
+  const auto track = [&](Slot* s) {
+    stage_begins();
+    if (!s->events.empty()) {  // push() would not take the verdicts of an empty batch
+      backend.use_verdicts(&s->pass);
+      tracker.push(s->events);
+    }
+    stage_ends();
+  };
+  const auto stages = make_filter<void, Slot*>(filter_mode::serial_in_order, read) &
+                      make_filter<Slot*, Slot*>(filter_mode::serial_in_order, filter) &
+                      make_filter<Slot*, void>(filter_mode::serial_in_order, track);
+  const auto run = [&] { oneapi::tbb::parallel_pipeline(kSlots, stages); };
+  handoff::publish();  // after the stages are built: their threads read them
+  backend.arena().execute(run);
+  handoff::joined();
 }
 
 }  // namespace pltrack

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "io/json_writer.hpp"
+#include "tbb/handoff.hpp"
 
 namespace pltrack {
 namespace {
@@ -57,7 +58,14 @@ void TbbBackend::prepare(const EventBatch& events) {
 }
 
 void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass) {
-  arena_.execute([&] { filter_.run(events, pass); });
+  const auto run = [&] {  // may run on another thread of the arena
+    handoff::begin_task();
+    filter_.run(events, pass);
+    handoff::end_task();
+  };
+  handoff::publish();
+  arena_.execute(run);
+  handoff::joined();
 }
 
 void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
@@ -159,15 +167,18 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   auto worker = [&] {
+    handoff::begin_task();
     for (std::size_t j; !stop.load(std::memory_order_relaxed) && (j = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
       Chunk& c = *chunks_[j];
       if (!claim(c)) continue;
       match_chunk(ev, c);
       c.state.store(2, std::memory_order_release);
     }
+    handoff::end_task();
   };
   const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
-  arena_.execute([&] {
+  const auto match_and_commit = [&] {
+    handoff::begin_task();
     oneapi::tbb::task_group tasks;
     for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
     try {
@@ -187,7 +198,12 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
       throw;
     }
     tasks.wait();
-  });
+    handoff::joined();
+    handoff::end_task();
+  };
+  handoff::publish();
+  arena_.execute(match_and_commit);
+  handoff::joined();
 }
 
 std::string TbbBackend::summary_members() const {

@@ -1,5 +1,7 @@
 #include "tbb/tile_filter.hpp"
 
+#include "tbb/handoff.hpp"
+
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
@@ -85,10 +87,26 @@ void TileFilter::run(const EventBatch& ev, std::vector<std::uint8_t>& pass) {
 
   // Bucketing in three steps (count, prefix sums, scatter) keeps each tile's
   // list in stream order: chunks are laid out in order inside every tile.
-  counts_.assign(chunks * ntiles, 0);
-  oneapi::tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+  // (Each body is built before publish(): the tasks read it. tbb/handoff.hpp)
+  const auto count = [&](std::size_t c) {
+    handoff::begin_task();
     count_chunk(ev, chunk_begin(c), chunk_begin(c + 1), counts_.data() + c * ntiles);
-  });
+    handoff::end_task();
+  };
+  const auto scatter = [&](std::size_t c) {
+    handoff::begin_task();
+    scatter_chunk(ev, chunk_begin(c), chunk_begin(c + 1), counts_.data() + c * ntiles);
+    handoff::end_task();
+  };
+  const auto tiles = [&](const oneapi::tbb::blocked_range<int>& r) {
+    handoff::begin_task();
+    for (int t = r.begin(); t < r.end(); ++t) run_tile(t, ev, pass);
+    handoff::end_task();
+  };
+  counts_.assign(chunks * ntiles, 0);
+  handoff::publish();
+  oneapi::tbb::parallel_for(std::size_t{0}, chunks, count);
+  handoff::joined();
   tile_begin_.assign(ntiles + 1, 0);
   std::uint32_t total = 0;
   for (std::size_t t = 0; t < ntiles; ++t) {
@@ -101,13 +119,11 @@ void TileFilter::run(const EventBatch& ev, std::vector<std::uint8_t>& pass) {
   }
   tile_begin_[ntiles] = total;
   entries_.resize(total);
-  oneapi::tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-    scatter_chunk(ev, chunk_begin(c), chunk_begin(c + 1), counts_.data() + c * ntiles);
-  });
-  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<int>(0, static_cast<int>(ntiles), 1),
-                            [&](const oneapi::tbb::blocked_range<int>& r) {
-                              for (int t = r.begin(); t < r.end(); ++t) run_tile(t, ev, pass);
-                            });
+  handoff::publish();
+  oneapi::tbb::parallel_for(std::size_t{0}, chunks, scatter);
+  handoff::joined();
+  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<int>(0, static_cast<int>(ntiles), 1), tiles);
+  handoff::joined();
 }
 
 }  // namespace pltrack

@@ -157,6 +157,27 @@ TEST(TbbIdentity, SimulatedScenariosManySeeds) {
   }
 }
 
+TEST(TbbIdentity, PipelinedShortStreams) {
+  // run_track drives the tbb backend through the pipeline (decoding,
+  // filtering ahead, tracking); short streams keep this quick under TSan.
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "dense-64";
+  so.duration_s = 0.15;
+  so.events_path = tmp.file("sim.bin");
+  sim::simulate_files(so);
+  const std::string input = prefix_file(so.events_path, 60000, tmp, "short");
+  for (const std::size_t batch : {std::size_t{4096}, std::size_t{70000}}) {
+    const RunOutput ref = run_file(input, "reference", batch, 0, tmp);
+    EXPECT_GT(std::stoull(ref.summary.at("clusters_created")), 10u);
+    for (const int threads : {2, 3, 8}) {
+      const std::string what = "batch " + std::to_string(batch) + " threads " + std::to_string(threads);
+      SCOPED_TRACE(what);
+      expect_same(ref, run_file(input, "tbb", batch, threads, tmp), what);
+    }
+  }
+}
+
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
 class Capture final : public TrackerObserver {
  public:
