@@ -52,7 +52,7 @@ void run(benchmark::State& state, const Input& in, const std::string& backend, i
   TrackOptions o;
   o.input = in.path;
   o.backend = backend;
-  o.threads = threads;
+  o.backend_options.threads = threads;
   for (auto _ : state) {
     const TrackFigures f = run_track(o);
     benchmark::DoNotOptimize(f.events);

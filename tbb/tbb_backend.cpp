@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "io/json_writer.hpp"
 #include "tbb/handoff.hpp"
 
 namespace pltrack {
@@ -206,16 +205,13 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   handoff::joined();
 }
 
-std::string TbbBackend::summary_members() const {
+std::vector<BackendFigure> TbbBackend::figures() const {
   // Only figures that do not depend on the schedule.
-  io::JsonObject j;
-  j.add("tbb_threads", threads_)
-      .add("tbb_filter_tiles", filter_.tiles())
-      .add("tbb_grid_builds", counters_.grid_builds)
-      .add("tbb_match_chunks", counters_.match_chunks)
-      .add("tbb_new_object_tests", counters_.new_object_tests);
-  const std::string s = j.str();
-  return s.substr(1, s.size() - 2);
+  return {{"tbb_threads", static_cast<std::int64_t>(threads_)},
+          {"tbb_filter_tiles", static_cast<std::int64_t>(filter_.tiles())},
+          {"tbb_grid_builds", counters_.grid_builds},
+          {"tbb_match_chunks", counters_.match_chunks},
+          {"tbb_new_object_tests", counters_.new_object_tests}};
 }
 
 }  // namespace pltrack

@@ -48,7 +48,7 @@ class TbbBackend final : public Backend {
   std::string name() const override { return "tbb"; }
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
-  std::string summary_members() const override;
+  std::vector<BackendFigure> figures() const override;
 
   int threads() const { return threads_; }
   oneapi::tbb::task_arena& arena() { return arena_; }

@@ -39,7 +39,7 @@ RunOutput run_file(const std::string& input, const std::string& backend, std::si
   o.input = input;
   o.backend = backend;
   o.batch = batch;
-  o.threads = threads;
+  o.backend_options.threads = threads;
   o.tracks_path = tmp.file("tracks-" + backend + ".csv");
   o.labels_path = tmp.file("labels-" + backend + ".csv");
   const TrackFigures f = run_track(o);
