@@ -110,7 +110,17 @@ void MatchGrid::build(const TrackerCore& core, Micros t0, Micros t1) {
   index(hits_, cluster_cells_);
 }
 
-SnapVerdict MatchGrid::match(const Event& e, std::vector<int>& out) const {
+template <class Sink>
+void MatchGrid::for_matching_clusters(const Event& e, Sink&& sink) const {
+  const double ex = e.x, ey = e.y;
+  const std::size_t cell = cell_of(e);
+  for (std::uint32_t k = cluster_cells_.begin[cell]; k < cluster_cells_.begin[cell + 1]; ++k) {
+    const int j = cluster_cells_.items[k];
+    if (cluster_matches(clusters_[static_cast<std::size_t>(j)], ex, ey, cluster_distance_)) sink(j);
+  }
+}
+
+SnapVerdict MatchGrid::match(const Event& e) const {
   SnapVerdict v;
   const double ex = e.x, ey = e.y;
   const std::size_t cell = cell_of(e);
@@ -121,13 +131,16 @@ SnapVerdict MatchGrid::match(const Event& e, std::vector<int>& out) const {
     if (v.line_matches == 2) return v;
   }
   if (v.line_matches == 1) return v;
-  v.clusters = static_cast<std::uint32_t>(out.size());
-  for (std::uint32_t k = cluster_cells_.begin[cell]; k < cluster_cells_.begin[cell + 1]; ++k) {
-    const int j = cluster_cells_.items[k];
-    if (cluster_matches(clusters_[static_cast<std::size_t>(j)], ex, ey, cluster_distance_)) out.push_back(j);
-  }
-  v.n_clusters = static_cast<std::uint32_t>(out.size()) - v.clusters;
+  for_matching_clusters(e, [&](int j) {
+    if (v.n_clusters < SnapVerdict::kInline) v.clusters[v.n_clusters] = j;
+    if (v.n_clusters <= SnapVerdict::kInline) ++v.n_clusters;  // kInline + 1: "more", see matching_clusters
+  });
   return v;
+}
+
+void MatchGrid::matching_clusters(const Event& e, std::vector<int>& out) const {
+  out.clear();
+  for_matching_clusters(e, [&](int j) { out.push_back(j); });
 }
 
 }  // namespace pltrack

@@ -16,12 +16,15 @@
 
 namespace pltrack {
 
-// One event's verdict against the copy.
+// One event's verdict against the copy, self-contained (no shared list, so a
+// worker can publish it event by event while the committer reads earlier ones).
 struct SnapVerdict {
-  std::int32_t line = -1;       // the first matching line, when line_matches >= 1
-  std::int32_t line_matches = 0;  // saturated at 2
-  std::uint32_t clusters = 0;   // offset of its matching clusters in the caller's list
-  std::uint32_t n_clusters = 0;   // only when line_matches == 0
+  static constexpr int kInline = 6;
+  std::int32_t line = -1;          // the first matching line, when line_matches >= 1
+  std::int16_t line_matches = 0;   // saturated at 2
+  std::int16_t n_clusters = 0;     // matching clusters when line_matches == 0; kInline + 1: more than kInline
+  std::int32_t clusters[kInline];  // the first min(n_clusters, kInline) of them, ascending
+  bool clusters_complete() const { return n_clusters <= kInline; }
 };
 
 class MatchGrid {
@@ -38,9 +41,11 @@ class MatchGrid {
   bool covers(Micros t) const { return t >= t0_ && t <= t1_; }
 
   // Lines in index order (count saturated at 2, the first index); when none
-  // matches, the matching clusters (alive at build time) appended to `out`
-  // in ascending order.
-  SnapVerdict match(const Event& e, std::vector<int>& out) const;
+  // matches, the matching clusters (alive at build time) in ascending order.
+  SnapVerdict match(const Event& e) const;
+  // Every matching cluster, ascending, into `out`: for verdicts with more
+  // than kInline of them.
+  void matching_clusters(const Event& e, std::vector<int>& out) const;
 
  private:
   // What can match an object: a box and a slab lo <= u . p <= hi.
@@ -62,6 +67,8 @@ class MatchGrid {
   Region cluster_region(const ClusterGeom& g) const;
   void cover(const Region& r, std::int32_t object, std::vector<Hit>& out) const;
   void index(std::vector<Hit>& hits, Cells& cells) const;
+  template <class Sink>
+  void for_matching_clusters(const Event& e, Sink&& sink) const;
   std::size_t cell_of(const Event& e) const {
     return static_cast<std::size_t>(e.y / cell_px_) * static_cast<std::size_t>(grid_w_) + e.x / cell_px_;
   }

@@ -18,14 +18,24 @@ int resolve_threads(int requested) {
 
 }  // namespace
 
-// One match task's events and results. `state` hands the results from the
-// worker that matched them to the committer: 0 free, 1 claimed, 2 matched.
+// One match task's events and results. A worker publishes its verdicts in
+// stream order through `ready` (release), so the committer can use the
+// prefix that is done and match the rest itself instead of waiting for a
+// thread the OS may have descheduled; `overtaken` then tells the worker to stop.
 struct TbbBackend::Chunk {
   std::size_t begin = 0, end = 0;
-  std::vector<SnapVerdict> verdicts;  // by event, valid for events that passed the filter
-  std::vector<int> clusters;          // the verdicts' cluster lists
-  std::atomic<int> state{0};
+  std::vector<SnapVerdict> verdicts;  // by event, valid for passed events below `ready`
+  std::atomic<bool> claimed{false};
+  std::atomic<bool> overtaken{false};
+  std::atomic<std::size_t> ready{0};  // verdicts [0, ready) are written
 };
+
+namespace {
+
+// Events between two publications of a worker's progress.
+constexpr std::size_t kPublishEvery = 64;
+
+}  // namespace
 
 TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions& options)
     : params_(params),
@@ -82,16 +92,18 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
 }
 
 void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
-  c.verdicts.resize(c.end - c.begin);
-  c.clusters.clear();
   const std::vector<std::uint8_t>& pass = *pass_;
   for (std::size_t i = c.begin; i < c.end; ++i) {
-    if (pass[i]) c.verdicts[i - c.begin] = grid_.match(ev[i], c.clusters);
+    if (pass[i]) c.verdicts[i - c.begin] = grid_.match(ev[i]);
+    const std::size_t done = i + 1 - c.begin;
+    if (done % kPublishEvery == 0 || i + 1 == c.end) {
+      c.ready.store(done, std::memory_order_release);
+      if (c.overtaken.load(std::memory_order_relaxed)) return;
+    }
   }
 }
 
-MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv,
-                                  const int* snap_clusters) {
+MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv) {
   // What match_event would give on the current state: the grid's lines in
   // index order, then the lines created after it; when no line matches, its
   // clusters that are still alive, then the clusters created after it.
@@ -109,8 +121,15 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
   if (v.line_matches >= 1) return v;
   cluster_list_.clear();
   const auto& clusters = core.clusters();
-  for (std::uint32_t k = 0; k < sv.n_clusters; ++k) {
-    const int j = snap_clusters[k];
+  const int* snap = sv.clusters;
+  std::size_t n_snap = static_cast<std::size_t>(sv.n_clusters);
+  if (!sv.clusters_complete()) {  // more than the verdict holds inline
+    grid_.matching_clusters(e, overflow_list_);
+    snap = overflow_list_.data();
+    n_snap = overflow_list_.size();
+  }
+  for (std::size_t k = 0; k < n_snap; ++k) {
+    const int j = snap[k];
     if (clusters[static_cast<std::size_t>(j)].alive) cluster_list_.push_back(j);  // not merged or promoted meanwhile
   }
   for (std::size_t j = grid_.clusters(); j < clusters.size(); ++j) {
@@ -125,16 +144,27 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
   return v;
 }
 
-void TbbBackend::commit_chunk(const EventBatch& ev, const Chunk& c, TrackerCore& core) {
+void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core) {
   const std::vector<std::uint8_t>& pass = *pass_;
+  std::size_t ready = by_worker ? c.ready.load(std::memory_order_acquire) : 0;
   for (std::size_t i = c.begin; i < c.end; ++i) {
     const Event e = ev[i];
     if (!pass[i]) {
       core.commit_rejected(e);
       continue;
     }
-    const SnapVerdict& sv = c.verdicts[i - c.begin];
-    core.commit_filtered(e, complete(core, e, sv, c.clusters.data() + sv.clusters));
+    const std::size_t k = i - c.begin;
+    if (by_worker && k >= ready) ready = c.ready.load(std::memory_order_acquire);
+    SnapVerdict own;
+    const SnapVerdict* sv = &own;
+    if (by_worker && k < ready) {
+      sv = &c.verdicts[k];
+    } else {
+      if (by_worker) c.overtaken.store(true, std::memory_order_relaxed);
+      own = grid_.match(e);
+      ++counters_.events_by_committer;
+    }
+    core.commit_filtered(e, complete(core, e, *sv));
   }
 }
 
@@ -152,26 +182,25 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     Chunk& c = *chunks_[j];
     c.begin = begin + j * options_.chunk;
     c.end = std::min(end, c.begin + options_.chunk);
-    c.state.store(0, std::memory_order_relaxed);
+    c.verdicts.resize(c.end - c.begin);  // here, never by a worker: the committer reads it meanwhile
+    c.claimed.store(false, std::memory_order_relaxed);
+    c.overtaken.store(false, std::memory_order_relaxed);
+    c.ready.store(0, std::memory_order_relaxed);
   }
   counters_.match_chunks += nchunks;
 
-  // Workers match chunks ahead of the committer, which commits them in order
-  // and matches itself any chunk no worker has claimed yet, so it never waits
-  // for a task that has not started (and one thread does everything alone).
-  auto claim = [](Chunk& c) {
-    int free = 0;
-    return c.state.compare_exchange_strong(free, 1, std::memory_order_acq_rel);
-  };
+  // Workers match chunks ahead of the committer, which commits them in order.
+  // A chunk no worker has claimed yet the committer claims and matches
+  // itself, and it never waits for a worker either (Chunk), so one thread
+  // alone does everything and a slow worker costs only its unfinished part.
+  auto claim = [](Chunk& c) { return !c.claimed.exchange(true, std::memory_order_relaxed); };
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   auto worker = [&] {
     handoff::begin_task();
     for (std::size_t j; !stop.load(std::memory_order_relaxed) && (j = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
       Chunk& c = *chunks_[j];
-      if (!claim(c)) continue;
-      match_chunk(ev, c);
-      c.state.store(2, std::memory_order_release);
+      if (claim(c)) match_chunk(ev, c);
     }
     handoff::end_task();
   };
@@ -183,19 +212,14 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     try {
       for (std::size_t j = 0; j < nchunks; ++j) {
         Chunk& c = *chunks_[j];
-        if (claim(c)) {
-          match_chunk(ev, c);
-          ++counters_.chunks_by_committer;
-        } else {
-          while (c.state.load(std::memory_order_acquire) != 2) std::this_thread::yield();
-        }
-        commit_chunk(ev, c, core);
+        commit_chunk(ev, c, !claim(c), core);
       }
     } catch (...) {
       stop.store(true);
       tasks.wait();
       throw;
     }
+    stop.store(true, std::memory_order_relaxed);  // workers still looking for chunks: none is left
     tasks.wait();
     handoff::joined();
     handoff::end_task();

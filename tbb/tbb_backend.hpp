@@ -36,7 +36,7 @@ struct TbbOptions {
 struct TbbCounters {
   std::uint64_t grid_builds = 0;
   std::uint64_t match_chunks = 0;
-  std::uint64_t chunks_by_committer = 0;  // schedule-dependent: not in the summary
+  std::uint64_t events_by_committer = 0;  // matched by the committer itself: schedule-dependent, not in the summary
   std::uint64_t new_object_tests = 0;
 };
 
@@ -65,8 +65,9 @@ class TbbBackend final : public Backend {
   struct Chunk;
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
-  void commit_chunk(const EventBatch& ev, const Chunk& c, TrackerCore& core);
-  MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv, const int* snap_clusters);
+  // by_worker: a worker claimed the chunk (its published verdicts are used).
+  void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core);
+  MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv);
 
   const Params params_;
   const TbbOptions options_;
@@ -83,7 +84,7 @@ class TbbBackend final : public Backend {
   std::vector<std::uint8_t>* ahead_ = nullptr;
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
   std::vector<std::unique_ptr<Chunk>> chunks_;
-  std::vector<int> cluster_list_;
+  std::vector<int> cluster_list_, overflow_list_;
   TbbCounters counters_;
 };
 

@@ -5,5 +5,6 @@ if(TARGET pltrack_tbb)
       test_match_grid.cpp
       test_identity.cpp
       test_cli.cpp
+      test_crossing.cpp
     LIBS pltrack_tbb pltrack_pipeline pltrack_sim)
 endif()

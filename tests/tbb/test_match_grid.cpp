@@ -4,7 +4,9 @@
 // match_event's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 
 #include "reference/reference_backend.hpp"
 #include "tbb/match_grid.hpp"
@@ -16,7 +18,7 @@ namespace pltrack {
 namespace {
 
 struct ProbeCounts {
-  std::uint64_t probes = 0, mismatches = 0, with_line = 0, with_clusters = 0;
+  std::uint64_t probes = 0, mismatches = 0, with_line = 0, with_clusters = 0, overflows = 0;
 };
 
 // The reference backend, plus the comparison before each microbatch commits.
@@ -50,13 +52,20 @@ class ProbingBackend final : public Backend {
   void probe(const TrackerCore& core, const Event& e) {
     ++counts_.probes;
     const MatchVerdict want = match_event(core, e, scratch_);
-    list_.clear();
-    const SnapVerdict got = grid_.match(e, list_);
+    const SnapVerdict got = grid_.match(e);
     bool same = got.line_matches == want.line_matches;
     if (same && want.line_matches >= 1) same = got.line == want.line;
     if (same && want.line_matches == 0) {
-      same = std::vector<int>(list_.begin() + got.clusters, list_.end()) ==
-             std::vector<int>(want.clusters, want.clusters + want.n_clusters);
+      // The inline list, or "more" and the full list.
+      const std::vector<int> expected(want.clusters, want.clusters + want.n_clusters);
+      if (want.n_clusters <= SnapVerdict::kInline) {
+        same = std::vector<int>(got.clusters, got.clusters + got.n_clusters) == expected;
+      } else {
+        grid_.matching_clusters(e, list_);
+        same = got.n_clusters == SnapVerdict::kInline + 1 && list_ == expected &&
+               std::equal(got.clusters, got.clusters + SnapVerdict::kInline, expected.begin());
+        ++counts_.overflows;
+      }
     }
     if (!same) ++counts_.mismatches;
     if (want.line_matches >= 1) ++counts_.with_line;
@@ -88,10 +97,15 @@ TEST(MatchGrid, EqualsTheReferenceMatchStepOnTrackerStates) {
     total.probes += counts.probes;
     total.with_line += counts.with_line;
     total.with_clusters += counts.with_clusters;
+    total.overflows += counts.overflows;
   }
   // Many probes hit lines and clusters, or the comparison proves little.
   EXPECT_GT(total.with_line, 20000u);
   EXPECT_GT(total.with_clusters, 2000u);
+  std::printf("probes %llu, with a line %llu, with clusters %llu, more than %d clusters %llu\n",
+              static_cast<unsigned long long>(total.probes), static_cast<unsigned long long>(total.with_line),
+              static_cast<unsigned long long>(total.with_clusters), SnapVerdict::kInline,
+              static_cast<unsigned long long>(total.overflows));
 }
 
 }  // namespace
