@@ -46,9 +46,12 @@ step() {
 } | tee -a "$summary"
 
 step packages 150 scripts/install-deps.sh
-step driver 20 bash -c 'nvidia-smi; echo; echo "OpenCL ICDs:"; ls -l /etc/OpenCL/vendors/ && cat /etc/OpenCL/vendors/*.icd'
+step driver 20 bash -c 'nvidia-smi; rc=$?; echo; echo "OpenCL ICDs:"; ls -l /etc/OpenCL/vendors/ && cat /etc/OpenCL/vendors/*.icd; exit $rc'
 step build 240 bash -c "cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DPLTRACK_WERROR=ON && cmake --build $build -j $(nproc)"
 step devices 30 "$build/pltrack" devices
+
+f="$build/dense-64-5s.bin"  # the benchmarks' stream
+[ -f "$f" ] || step simulate 60 "$build/pltrack" simulate dense-64 --seed 1 --duration 5 --out "$f"
 
 # The first GPU of the device list; the tests and benchmarks run on it.
 gpu=$(awk '/^  device [0-9]+/ { d = $2; sub(":", "", d) } /type GPU/ && d != "" { print d; exit }' "$out/devices.log" 2>/dev/null)
@@ -60,14 +63,12 @@ else
   export PLTRACK_OPENCL_DEVICE="$gpu"
   step opencl-tests 180 "$build/tests/opencl/test_opencl"
   step digests 120 "$build/tests/regression/test_regression"
-  f="$build/dense-64-5s.bin"
-  [ -f "$f" ] || "$build/pltrack" simulate dense-64 --seed 1 --duration 5 --out "$f" > /dev/null
-  step bench-backends 120 "$build/bench/bench_backends" --long "$f" --benchmark_filter='batch:(65536|1000000)$' \
+  step bench-backends 120 "$build/bench/bench_backends" --long "$f" --benchmark_filter='batch:(65536|1000000)' \
     --benchmark_color=false --benchmark_out="$out/bench_backends.json" --benchmark_out_format=json
   step track-gpu 30 "$build/pltrack" track "$f" --backend opencl --summary "$out/track-opencl-summary.json"
 fi
-if [ -x "$build/bench/bench_tbb" ] && [ -f "$build/dense-64-5s.bin" ]; then
-  step bench-tbb 90 "$build/bench/bench_tbb" --input "$build/dense-64-5s.bin" --benchmark_color=false
+if [ -x "$build/bench/bench_tbb" ] && [ -f "$f" ]; then
+  step bench-tbb 90 "$build/bench/bench_tbb" --input "$f" --benchmark_color=false
 fi
 # The tables of the benchmark logs, for a quick read.
 for b in bench-backends bench-tbb; do
