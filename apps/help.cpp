@@ -19,7 +19,8 @@ constexpr Entry kOptions[] = {
     {"info", PLTRACK_READER_OPTIONS},
     {"track",
      PLTRACK_READER_OPTIONS
-     "  --backend NAME       reference or opencl (default: reference)\n"
+     "  --backend NAME       reference, opencl or tbb, where built in (default: reference)\n"
+     "  --threads N          tbb backend: worker threads (default: all hardware threads)\n"
      "  --batch N            most events per microbatch (default: 65536)\n"
      "  --device N           OpenCL device, as numbered by `pltrack devices` (default:\n"
      "                       $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)\n"

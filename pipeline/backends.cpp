@@ -6,6 +6,9 @@
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/opencl_backend.hpp"
 #endif
+#ifdef PLTRACK_HAVE_TBB
+#include "tbb/tbb_backend.hpp"
+#endif
 
 namespace pltrack {
 
@@ -14,6 +17,9 @@ BackendFactory::~BackendFactory() = default;
 
 std::vector<std::string> BackendFactory::available() {
   std::vector<std::string> names = {"reference"};
+#ifdef PLTRACK_HAVE_TBB
+  names.push_back("tbb");
+#endif
 #ifdef PLTRACK_HAVE_OPENCL
   names.push_back("opencl");
 #endif
@@ -22,6 +28,13 @@ std::vector<std::string> BackendFactory::available() {
 
 std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSize sensor, const Params& params) {
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
+#ifdef PLTRACK_HAVE_TBB
+  if (name == "tbb") {
+    TbbOptions to;
+    to.threads = options_.threads;
+    return std::make_unique<TbbBackend>(sensor, params, to);
+  }
+#endif
 #ifdef PLTRACK_HAVE_OPENCL
   if (name == "opencl") {
     if (!opencl_runtime_) {

@@ -10,6 +10,10 @@
 #include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
 #include "tracker/tracker.hpp"
+#ifdef PLTRACK_HAVE_TBB
+#include "tbb/feed.hpp"
+#include "tbb/tbb_backend.hpp"
+#endif
 
 namespace pltrack {
 
@@ -86,18 +90,33 @@ TrackFigures run_track(const TrackOptions& o) {
   auto reader = io::open_events(o.input, o.reader);
   const SensorSize sensor = reader->sensor();
   RunRecorder recorder(o.tracks_path, o.labels_path);
-  Tracker tracker(sensor, o.params, BackendFactory(o.backend_options).make(o.backend, sensor, o.params), &recorder, o.batch);
+  std::unique_ptr<Backend> backend = BackendFactory(o.backend_options).make(o.backend, sensor, o.params);
+  Backend* const driven = backend.get();
+  Tracker tracker(sensor, o.params, std::move(backend), &recorder, o.batch);
 
   // Wall time is measured around the algorithm, never used inside it.
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
   const std::size_t read_size = read_chunk_for(o.batch);
   std::uint64_t pushed = 0;
-  while (reader->next_batch(batch, read_size)) {
-    if (pushed == 0 && o.relative_time) recorder.set_relative_time(batch.t[0]);
-    tracker.push(batch);
-    pushed += batch.size();
+  // Before the tracker sees a batch: the time origin of --relative-time
+  // (rows of that batch already use it) and the progress line.
+  const auto before_push = [&](const EventBatch& b) {
+    if (pushed == 0 && o.relative_time) recorder.set_relative_time(b.t[0]);
+    pushed += b.size();
     if (o.progress) o.progress(pushed);
+  };
+#ifdef PLTRACK_HAVE_TBB
+  if (auto* tbb_backend = dynamic_cast<TbbBackend*>(driven)) {
+    feed_pipelined(*reader, tracker, *tbb_backend, read_size, before_push);  // decoding and filtering overlap tracking
+  } else
+#endif
+  {
+    (void)driven;
+    while (reader->next_batch(batch, read_size)) {
+      before_push(batch);
+      tracker.push(batch);
+    }
   }
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

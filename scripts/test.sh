@@ -4,7 +4,9 @@
 #   1. install the packages, build (Release, warnings are errors)
 #   2. ctest
 #   3. the same suite under ASan + UBSan          (skipped with PLTRACK_QUICK=1)
-#   4. a short fuzzing run of every event reader  (skipped with PLTRACK_QUICK=1;
+#   4. the tbb backend's threaded tests under ThreadSanitizer (skipped with
+#      PLTRACK_QUICK=1 or without oneTBB)
+#   5. a short fuzzing run of every event reader  (skipped with PLTRACK_QUICK=1;
 #      PLTRACK_FUZZ_SECONDS sets the time per target, default 30)
 # Every stage runs even when an earlier test stage failed; the last line
 # counts the tests of all stages ("total: N passed, N failed") and the exit
@@ -64,9 +66,10 @@ fi
 run_stage ctest bash -c 'cd build && ctest --output-on-failure -j "$(nproc)"'
 
 if [ "${PLTRACK_QUICK:-0}" = 1 ]; then
-  header "PLTRACK_QUICK=1: sanitizer suite and fuzzing skipped"
+  header "PLTRACK_QUICK=1: sanitizer suites and fuzzing skipped"
 else
   run_stage sanitize scripts/sanitize.sh
+  run_stage tsan scripts/tsan.sh
   run_stage fuzz scripts/fuzz.sh "${PLTRACK_FUZZ_SECONDS:-30}"
 fi
 finish
