@@ -16,6 +16,7 @@ option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PLTRACK_BUILD_TESTS "Build the tests" ON)
 option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
+option(PLTRACK_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
 
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
@@ -46,6 +47,9 @@ endif()
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(apps)
+if(PLTRACK_PYTHON)
+  add_subdirectory(python)     # the pltrack Python module, build/python/
+endif()
 
 if(PLTRACK_BUILD_TESTS)
   enable_testing()

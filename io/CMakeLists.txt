@@ -15,7 +15,20 @@ add_library(pltrack_io
   aedat4_format.cpp
   open.cpp
   convert.cpp
+  info.cpp
   json.cpp
+  hdf5_format.cpp
 )
 target_include_directories(pltrack_io PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD nlohmann_json::nlohmann_json)
+
+# HDF5 (DSEC layout) when Debian's libhdf5-dev is there; without it an HDF5
+# file is still recognised and gets a clear error.
+pkg_check_modules(HDF5 IMPORTED_TARGET GLOBAL hdf5)
+if(HDF5_FOUND)
+  target_sources(pltrack_io PRIVATE hdf5_reader.cpp hdf5_writer.cpp)
+  target_link_libraries(pltrack_io PRIVATE PkgConfig::HDF5)
+  target_compile_definitions(pltrack_io PUBLIC PLTRACK_HAVE_HDF5)
+else()
+  message(STATUS "libhdf5 not found (pkg-config hdf5): building without HDF5 support")
+endif()

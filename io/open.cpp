@@ -8,6 +8,7 @@
 #include "io/evt2_format.hpp"
 #include "io/evt3_format.hpp"
 #include "io/file.hpp"
+#include "io/hdf5_format.hpp"
 #include "io/prophesee_header.hpp"
 #include "io/reader.hpp"
 #include "io/text_format.hpp"
@@ -22,6 +23,7 @@ std::string_view format_name(Format f) {
     case Format::Evt2: return "evt2";
     case Format::Evt3: return "evt3";
     case Format::Aedat4: return "aedat4";
+    case Format::Hdf5: return "hdf5";
   }
   return "unknown";
 }
@@ -54,13 +56,14 @@ Format detect_format(const std::string& path) {
   if (n == 0) throw InputError(path + ": empty file (no events)");
   if (starts_with(head.data(), n, std::string_view(kBinaryMagic, 8))) return Format::Binary;
   if (starts_with(head.data(), n, "#!AER-DAT4.0")) return Format::Aedat4;
+  if (has_hdf5_signature(head)) return Format::Hdf5;
   if (head[0] == '%') {
     const PropheseeHeader h = parse_prophesee_header(head, n < kPropheseeMaxHeaderBytes, path);
     if (h.format) return *h.format;
     throw InputError(path + ": byte 0: Prophesee RAW header without an EVT 2.0 / 3.0 version line");
   }
   if (looks_like_text(head.data(), std::min<std::size_t>(n, 4096))) return Format::Text;
-  throw InputError(path + ": byte 0: unknown event file format (expected text, pltrack binary, EVT 2.0/3.0 or AEDAT 4.0)");
+  throw InputError(path + ": byte 0: unknown event file format (expected text, pltrack binary, EVT 2.0/3.0, AEDAT 4.0 or HDF5)");
 }
 
 std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOptions& options) {
@@ -71,6 +74,7 @@ std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOp
     case Format::Evt2: return open_evt2_reader(path, options);
     case Format::Evt3: return open_evt3_reader(path, options);
     case Format::Aedat4: return open_aedat4_reader(path, options);
+    case Format::Hdf5: return open_hdf5_reader(path, options);
   }
   throw InputError(path + ": unknown format");
 }
@@ -81,7 +85,8 @@ std::unique_ptr<EventWriter> open_writer(const std::string& path, SensorSize sen
   };
   if (ends_with(".txt")) return open_text_writer(path, sensor);
   if (ends_with(".bin")) return open_binary_writer(path, sensor);
-  throw std::runtime_error(path + ": unknown output extension (use .txt for text or .bin for binary)");
+  if (ends_with(".h5") || ends_with(".hdf5")) return open_hdf5_writer(path, sensor);
+  throw std::runtime_error(path + ": unknown output extension (use .txt for text, .bin for binary, .h5 or .hdf5 for HDF5)");
 }
 
 }  // namespace pltrack::io

@@ -14,7 +14,7 @@
 
 namespace pltrack::io {
 
-enum class Format { Text, Binary, Evt2, Evt3, Aedat4 };
+enum class Format { Text, Binary, Evt2, Evt3, Aedat4, Hdf5 };
 
 std::string_view format_name(Format f);
 

@@ -16,7 +16,7 @@ class EventWriter {
 };
 
 // Picks the format from the extension: ".txt" text, ".bin" the project's
-// binary format. Throws std::runtime_error for any other extension.
+// binary format, ".h5"/".hdf5" HDF5 in the DSEC layout. Throws std::runtime_error for any other extension.
 std::unique_ptr<EventWriter> open_writer(const std::string& path, SensorSize sensor);
 
 }  // namespace pltrack::io

@@ -41,26 +41,27 @@ std::string figures_text(const std::vector<BackendFigure>& figures) {
 
 namespace {
 
-std::string summary_json(const TrackOptions& o, const io::EventReader& reader, const Tracker& tracker,
-                         const RunRecorder& rec, const TrackFigures& f) {
+std::string summary_json(const TrackOptions& o, std::string_view format, SensorSize sensor,
+                         const io::ReadCounts& dropped, const Tracker& tracker, const RunRecorder& rec,
+                         const TrackFigures& f) {
   const CoreCounts& c = tracker.core().counts();
   const LifetimeFigures life = rec.lifetimes().figures();
   io::JsonObject labels;
   for (int l = 0; l < 5; ++l) labels.add(label_name(static_cast<Label>(l)), c.by_label[l]);
   io::JsonObject j;
   j.add("input", o.input)
-      .add("format", io::format_name(reader.format()))
-      .add("width", reader.sensor().width)
-      .add("height", reader.sensor().height)
+      .add("format", format)
+      .add("width", sensor.width)
+      .add("height", sensor.height)
       .add("backend", tracker.backend().name())
       .add("batch", static_cast<std::uint64_t>(o.batch))
       .add("hibernation", o.params.hibernation)
       .add("events", f.events)
       .add("events_passed_filter", f.passed_filter)
       .raw("labels", labels.str())
-      .add("dropped_outside", reader.counts().dropped_outside)
-      .add("dropped_backwards", reader.counts().dropped_backwards)
-      .add("dropped_incomplete", reader.counts().dropped_incomplete)
+      .add("dropped_outside", dropped.dropped_outside)
+      .add("dropped_backwards", dropped.dropped_backwards)
+      .add("dropped_incomplete", dropped.dropped_incomplete)
       .add("clusters_created", c.clusters_created)
       .add("lines_created", c.lines_created)
       .add("promotions_merged", c.promotions_merged)
@@ -79,39 +80,84 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
   return j.str();
 }
 
+// Hands every label and row to the recorder and to the caller's observer.
+class Tee final : public TrackerObserver {
+ public:
+  Tee(TrackerObserver& first, TrackerObserver* second) : first_(first), second_(second) {}
+  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
+    first_.on_label(index, label, object);
+    if (second_) second_->on_label(index, label, object);
+  }
+  void on_track(const TrackRow& row) override {
+    first_.on_track(row);
+    if (second_) second_->on_track(row);
+  }
+
+ private:
+  TrackerObserver& first_;
+  TrackerObserver* second_;
+};
+
 }  // namespace
 
-TrackFigures run_track(const TrackOptions& o) {
-  o.params.validate();
-  auto reader = io::open_events(o.input, o.reader);
-  const SensorSize sensor = reader->sensor();
-  RunRecorder recorder(o.tracks_path, o.labels_path);
-  Tracker tracker(sensor, o.params, BackendFactory(o.backend_options).make(o.backend, sensor, o.params), &recorder, o.batch);
+struct TrackRun::State {
+  State(const TrackOptions& o, SensorSize s, TrackerObserver* also)
+      : options(o),
+        sensor(s),
+        recorder(o.tracks_path, o.labels_path),
+        tee(recorder, also),
+        tracker(s, o.params, BackendFactory(o.backend_options).make(o.backend, s, o.params), &tee, o.batch) {}
 
+  TrackOptions options;
+  SensorSize sensor;
+  RunRecorder recorder;
+  Tee tee;
+  Tracker tracker;
+  std::chrono::steady_clock::time_point start;
+};
+
+TrackRun::TrackRun(const TrackOptions& o, SensorSize sensor, TrackerObserver* also) {
+  o.params.validate();
+  s_ = std::make_unique<State>(o, sensor, also);
   // Wall time is measured around the algorithm, never used inside it.
-  const auto start = std::chrono::steady_clock::now();
-  EventBatch batch;
-  const std::size_t read_size = read_chunk_for(o.batch);
-  while (reader->next_batch(batch, read_size)) tracker.push(batch);
+  s_->start = std::chrono::steady_clock::now();
+}
+
+TrackRun::~TrackRun() = default;
+
+void TrackRun::push(const EventBatch& events) { s_->tracker.push(events); }
+
+TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& counts) {
+  Tracker& tracker = s_->tracker;
   tracker.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s_->start).count();
 
   TrackFigures f;
   const CoreCounts& c = tracker.core().counts();
   f.events = c.events;
   f.passed_filter = c.events - c.by_label[static_cast<int>(Label::Filtered)];
-  const LifetimeFigures life = recorder.lifetimes().figures();
+  const LifetimeFigures life = s_->recorder.lifetimes().figures();
   f.lines_with_id = life.ids;
   f.mean_lifetime_s = life.mean_s;
   f.median_lifetime_s = life.median_s;
   f.wall_s = wall;
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
-  f.track_rows = recorder.track_rows();
-  f.summary_json = summary_json(o, *reader, tracker, recorder, f);
+  f.track_rows = s_->recorder.track_rows();
+  f.summary_json = summary_json(s_->options, format, s_->sensor, counts, tracker, s_->recorder, f);
   f.backend_figures = tracker.backend().figures();
-  recorder.commit();
-  if (!o.summary_path.empty()) io::write_file_atomic(o.summary_path, f.summary_json + "\n");
+  s_->recorder.commit();
+  if (!s_->options.summary_path.empty()) io::write_file_atomic(s_->options.summary_path, f.summary_json + "\n");
   return f;
+}
+
+TrackFigures run_track(const TrackOptions& o, TrackerObserver* also) {
+  o.params.validate();
+  auto reader = io::open_events(o.input, o.reader);
+  TrackRun run(o, reader->sensor(), also);
+  EventBatch batch;
+  const std::size_t read_size = read_chunk_for(o.batch);
+  while (reader->next_batch(batch, read_size)) run.push(batch);
+  return run.finish(io::format_name(reader->format()), reader->counts());
 }
 
 }  // namespace pltrack

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/batching.hpp"
@@ -44,6 +45,28 @@ struct TrackFigures {
 // The backend's figures as one line of text, "name=value, ..." (the CLI's stderr line).
 std::string figures_text(const std::vector<BackendFigure>& figures);
 
-TrackFigures run_track(const TrackOptions& options);
+// `also`, if given, sees every label and track row too (the Python module).
+TrackFigures run_track(const TrackOptions& options, TrackerObserver* also = nullptr);
+
+// A run over events the caller hands in, for streams that are not a file
+// (the Python module): what run_track does between reading and the summary.
+// options.input names the stream in the summary; options.reader is unused.
+class TrackRun {
+ public:
+  TrackRun(const TrackOptions& options, SensorSize sensor, TrackerObserver* also = nullptr);
+  ~TrackRun();
+  TrackRun(const TrackRun&) = delete;
+  TrackRun& operator=(const TrackRun&) = delete;
+
+  // Events in time order, also across calls, inside the sensor.
+  void push(const EventBatch& events);
+  // Ends the stream, writes the outputs named in the options. The summary
+  // says the events came in `format` and the reader dropped `counts`.
+  TrackFigures finish(std::string_view format, const io::ReadCounts& counts = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 }  // namespace pltrack

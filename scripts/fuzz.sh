@@ -23,6 +23,9 @@ LIBS="-llz4 -lzstd"
 objs=()
 cmds=()
 for src in io/*.cpp; do
+  # Without PLTRACK_HAVE_HDF5 an HDF5 file gets the "built without HDF5"
+  # InputError: libhdf5 itself (not instrumented) is not what is fuzzed here.
+  case "$src" in io/hdf5_reader.cpp | io/hdf5_writer.cpp) continue ;; esac
   obj="$B/obj/$(basename "${src%.cpp}").o"
   objs+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] || [ -n "$(find io -name '*.hpp' -newer "$obj")" ]; then

@@ -8,6 +8,8 @@ PACKAGES=(
   libeigen3-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   liblz4-dev libzstd-dev nlohmann-json3-dev
+  libhdf5-dev
+  python3-dev python3-numpy pybind11-dev python3-h5py
   clang-14 libclang-rt-14-dev
 )
 

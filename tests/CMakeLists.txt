@@ -15,6 +15,6 @@ function(pltrack_add_test name)
 endfunction()
 
 # One folder per module; each module's tests live in its folder.
-foreach(module tracker io sim opencl regression)
+foreach(module tracker io sim opencl regression python)
   add_subdirectory(${module})
 endforeach()

@@ -1,0 +1,41 @@
+# The pltrack Python module (pybind11 + numpy), built into build/python/
+# when Debian's pybind11-dev and python3-numpy are there.
+#
+# Debian's pybind11 and numpy belong to /usr/bin/python3, which need not be
+# the python3 first on PATH: use it unless the caller names another.
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+set(PLTRACK_PYTHON_MISSING "")
+if(PLTRACK_SANITIZE)
+  # An ASan module cannot be loaded into an uninstrumented interpreter.
+  set(PLTRACK_PYTHON_MISSING "sanitizer-free build (PLTRACK_SANITIZE is on)")
+elseif(NOT Python_FOUND)
+  set(PLTRACK_PYTHON_MISSING "Python headers (python3-dev)")
+elseif(NOT pybind11_FOUND)
+  set(PLTRACK_PYTHON_MISSING "pybind11 (pybind11-dev)")
+else()
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE numpy_status OUTPUT_QUIET ERROR_QUIET)
+  if(NOT numpy_status EQUAL 0)
+    set(PLTRACK_PYTHON_MISSING "numpy for ${Python_EXECUTABLE} (python3-numpy)")
+  endif()
+endif()
+if(PLTRACK_PYTHON_MISSING)
+  message(STATUS "Python module not built: no ${PLTRACK_PYTHON_MISSING}")
+  return()
+endif()
+
+pybind11_add_module(pltrack_python module.cpp arrays.cpp)
+set_target_properties(pltrack_python PROPERTIES OUTPUT_NAME pltrack LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(pltrack_python PRIVATE pltrack_pipeline)
+# The static libraries go into a shared module: position-independent code
+# (on x86-64 it costs nothing measurable, and outputs do not depend on it).
+foreach(lib pltrack_io pltrack_tracker pltrack_reference pltrack_pipeline pltrack_opencl)
+  if(TARGET ${lib})
+    set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
+# For tests/python: the interpreter the module is built for.
+set(PLTRACK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

@@ -1,0 +1,263 @@
+// HDF5 in the DSEC layout: the shared recordings keep their figures through
+// .h5, text -> h5 -> text is byte-identical, files written the way DSEC
+// writes them (libhdf5 directly, no sensor attributes, gzip) are read, and
+// broken files get an InputError naming the file and what is wrong.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "io/convert.hpp"
+#include "io/hdf5_format.hpp"
+#include "io/writer.hpp"
+#include "tests/io/io_test_util.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace pltrack::test {
+namespace {
+
+const char* kText =
+    "1744227144.732712 219 244 0\n"
+    "1744227144.732712 0 0 1\n"
+    "1744227144.733713 345 259 1\n"
+    "1744227144.735000 10 20 0\n"
+    "1744227145.000000 10 20 1\n";
+
+// A DSEC-style file built with libhdf5 itself, column by column; each
+// column's type and values can be changed to build a broken file.
+struct DsecFile {
+  std::vector<std::int64_t> t = {0, 5, 1000, 2500}, x = {1, 639, 0, 7}, y = {2, 479, 0, 8}, p = {1, 0, 1, 1};
+  hid_t t_type = H5T_STD_U32LE, xy_type = H5T_STD_U16LE, p_type = H5T_STD_U8LE;
+  std::int64_t t_offset = 1'000'000;
+  bool gzip = true;
+  H5Z_filter_t extra_filter = -1;  // a filter id put into every column's pipeline
+  const char* skip = nullptr;      // a column left out
+  hsize_t userblock = 0;
+
+  void column(hid_t group, const char* name, hid_t type, const std::vector<std::int64_t>& v) const {
+    if (skip && std::string(skip) == name) return;
+    const hsize_t n = v.size(), chunk = 2;
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 1, &chunk);
+    if (gzip) H5Pset_deflate(plist, 4);
+    if (extra_filter >= 0) H5Pset_filter(plist, extra_filter, H5Z_FLAG_MANDATORY, 0, nullptr);
+    const hid_t d = H5Dcreate2(group, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+    ASSERT_GE(d, 0) << name;
+    EXPECT_GE(H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0) << name;
+    H5Dclose(d);
+    H5Pclose(plist);
+    H5Sclose(space);
+  }
+
+  void write(const std::string& path) const {
+    const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    if (userblock) H5Pset_userblock(fcpl, userblock);
+    const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t g = H5Gcreate2(f, "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    column(g, "t", t_type, t);
+    column(g, "x", xy_type, x);
+    column(g, "y", xy_type, y);
+    column(g, "p", p_type, p);
+    H5Gclose(g);
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    const hid_t d = H5Dcreate2(f, "t_offset", H5T_STD_I64LE, scalar, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &t_offset);
+    H5Dclose(d);
+    H5Sclose(scalar);
+    H5Fclose(f);
+    H5Pclose(fcpl);
+  }
+};
+
+std::vector<std::uint64_t> read_u64(const std::string& path, const char* name) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  const hid_t s = H5Dget_space(d);
+  std::vector<std::uint64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  H5Dread(d, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  H5Fclose(f);
+  return v;
+}
+
+TEST(Hdf5, TextToH5ToTextIsByteIdentical) {
+  TempDir d;
+  write_bytes(d.file("a.txt"), kText);
+  io::convert_events(d.file("a.txt"), d.file("a.h5"), {}, 2);  // batches of 2: appends
+  EXPECT_EQ(io::detect_format(d.file("a.h5")), io::Format::Hdf5);
+  io::convert_events(d.file("a.h5"), d.file("b.txt"), {}, 3);
+  EXPECT_EQ(read_bytes(d.file("b.txt")), kText);
+  io::convert_events(d.file("a.h5"), d.file("b.hdf5"));
+  EXPECT_TRUE(read_all(d.file("b.hdf5")).events == read_all(d.file("a.h5")).events);
+}
+
+TEST(Hdf5, WriterStoresTheDsecLayout) {
+  TempDir d;
+  write_bytes(d.file("a.txt"), kText);
+  io::convert_events(d.file("a.txt"), d.file("a.h5"), {}, 2);
+  // t_offset is the first event's time, events/t counts from it.
+  EXPECT_EQ(read_u64(d.file("a.h5"), "t_offset"), (std::vector<std::uint64_t>{1744227144732712}));
+  EXPECT_EQ(read_u64(d.file("a.h5"), "events/t"), (std::vector<std::uint64_t>{0, 0, 1001, 2288, 267288}));
+  // ms_to_idx[m]: the first event at or after m ms; up to the last event's millisecond.
+  const std::vector<std::uint64_t> ms = read_u64(d.file("a.h5"), "ms_to_idx");
+  ASSERT_EQ(ms.size(), 268u);
+  EXPECT_EQ(ms[0], 0u);
+  EXPECT_EQ(ms[1], 2u);
+  EXPECT_EQ(ms[2], 3u);
+  EXPECT_EQ(ms[3], 4u);
+  EXPECT_EQ(ms[267], 4u);
+  EXPECT_EQ(read_all(d.file("a.h5")).sensor, (SensorSize{346, 260}));  // the text reader's default, kept
+}
+
+TEST(Hdf5, SharedRecordingsKeepTheirFigures) {
+  struct Case {
+    const char* name;
+    SensorSize sensor;
+    Figures want;
+  };
+  const Case cases[] = {
+      {"davis346_apriltag.txt", {346, 260}, {571266, 211043, 118469679, 78763572}},
+      {"gen4_street_evt3.raw", {1280, 720}, {219596, 115532, 159113225, 85638051}},
+      {"vga_evt2.raw", {640, 480}, {521252, 185861, 128979953, 216346680}},
+      {"davis346_road.aedat4", {346, 260}, {6676, 3563, 721626, 1424056}},
+  };
+  TempDir d;
+  for (const Case& c : cases) {
+    if (!have_data(c.name)) continue;
+    SCOPED_TRACE(c.name);
+    io::convert_events(data_file(c.name), d.file("x.h5"));
+    const ReadResult r = read_all(d.file("x.h5"));
+    EXPECT_EQ(r.format, io::Format::Hdf5);
+    EXPECT_EQ(r.sensor, c.sensor);
+    EXPECT_EQ(figures(r.events), c.want);
+    EXPECT_TRUE(read_all(d.file("x.h5"), {}, 7).events == r.events) << "small batches differ";
+  }
+  PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
+  // The shared text file is in the writer's canonical form.
+  io::convert_events(data_file("davis346_apriltag.txt"), d.file("a.h5"));
+  io::convert_events(d.file("a.h5"), d.file("back.txt"));
+  EXPECT_TRUE(read_bytes(d.file("back.txt")) == read_bytes(data_file("davis346_apriltag.txt")));
+}
+
+TEST(Hdf5, ReadsADsecFile) {
+  TempDir d;
+  DsecFile f;
+  f.write(d.file("dsec.h5"));
+  const ReadResult r = read_all(d.file("dsec.h5"), {}, 3);
+  EXPECT_EQ(r.sensor, io::kHdf5DefaultSensor);  // DSEC stores no size
+  ASSERT_EQ(r.events.size(), 4u);
+  EXPECT_EQ(r.events[0], (Event{1'000'000, 1, 2, 1}));
+  EXPECT_EQ(r.events[1], (Event{1'000'005, 639, 479, 0}));
+  EXPECT_EQ(r.events[3], (Event{1'002'500, 7, 8, 1}));
+  io::ReaderOptions o;
+  o.sensor = SensorSize{1280, 720};
+  EXPECT_EQ(read_all(d.file("dsec.h5"), o).sensor, (SensorSize{1280, 720}));
+}
+
+TEST(Hdf5, ReadsOtherIntegerTypesAndAUserBlock) {
+  TempDir d;
+  DsecFile f;
+  f.t_type = H5T_STD_I64BE;
+  f.xy_type = H5T_STD_I32LE;
+  f.p_type = H5T_STD_I8LE;
+  f.gzip = false;
+  f.userblock = 512;
+  f.write(d.file("other.h5"));
+  EXPECT_EQ(io::detect_format(d.file("other.h5")), io::Format::Hdf5);
+  EXPECT_EQ(read_all(d.file("other.h5")).events.size(), 4u);
+}
+
+TEST(Hdf5, BrokenFilesNameFileAndPlace) {
+  TempDir d;
+  {
+    DsecFile f;
+    f.skip = "p";
+    f.write(d.file("no_p.h5"));
+    expect_read_error(d.file("no_p.h5"), {"dataset events/p", "missing"});
+  }
+  {
+    DsecFile f;
+    f.y = {1, 2, 3};
+    f.write(d.file("short.h5"));
+    expect_read_error(d.file("short.h5"), {"dataset events/y", "3 entries", "events/t has 4"});
+  }
+  {
+    DsecFile f;
+    f.t_type = H5T_IEEE_F64LE;
+    f.write(d.file("float.h5"));
+    expect_read_error(d.file("float.h5"), {"dataset events/t", "not an integer"});
+  }
+  {
+    DsecFile f;
+    f.p = {1, 0, 2, 1};
+    f.write(d.file("pol.h5"));
+    expect_read_error(d.file("pol.h5"), {"event 2", "polarity 2"});
+  }
+  {
+    DsecFile f;
+    f.t = {0, 5, 4, 6};
+    f.write(d.file("back.h5"));
+    expect_read_error(d.file("back.h5"), {"event 2", "goes backwards"});
+  }
+  {
+    DsecFile f;
+    f.write(d.file("small.h5"));
+    io::ReaderOptions o;
+    o.sensor = SensorSize{346, 260};
+    expect_read_error(d.file("small.h5"), {"event 1", "(639, 479) is outside the 346x260 sensor"}, o);
+    o.drop_invalid = true;
+    EXPECT_EQ(read_all(d.file("small.h5"), o).counts.dropped_outside, 1u);
+  }
+  // Cut short and overwritten: libhdf5 must refuse them, not crash.
+  io::convert_events(d.file("small.h5"), d.file("whole.h5"));
+  const std::string whole = read_bytes(d.file("whole.h5"));
+  write_bytes(d.file("cut.h5"), whole.substr(0, whole.size() / 2));
+  expect_read_error(d.file("cut.h5"), {});
+  std::string garbage = whole;
+  for (std::size_t i = 8; i < garbage.size(); ++i) garbage[i] = static_cast<char>(i * 37);
+  write_bytes(d.file("garbage.h5"), garbage);
+  expect_read_error(d.file("garbage.h5"), {"byte 0", "not a readable HDF5 file"});
+}
+
+// DSEC's files use the Blosc filter, which Debian's libhdf5 lacks: stand it
+// in with a filter registered only while the file is written.
+TEST(Hdf5, MissingFilterIsNamed) {
+  TempDir d;
+  constexpr H5Z_filter_t kBlosc = 32001;
+  const H5Z_class2_t fake = {H5Z_CLASS_T_VERS, kBlosc, 1, 1, "blosc", nullptr, nullptr,
+                             [](unsigned, std::size_t, const unsigned[], std::size_t n, std::size_t*, void**) { return n; }};
+  ASSERT_GE(H5Zregister(&fake), 0);
+  DsecFile f;
+  f.gzip = false;
+  f.extra_filter = kBlosc;
+  f.write(d.file("blosc.h5"));
+  ASSERT_GE(H5Zunregister(kBlosc), 0);
+  expect_read_error(d.file("blosc.h5"), {"dataset events/t", "filter 32001 (blosc)", "h5repack"});
+}
+
+TEST(Hdf5, WriterRefusesWhatDoesNotFitAndKeepsTheOldFile) {
+  TempDir d;
+  write_bytes(d.file("out.h5"), "old content");
+  write_bytes(d.file("long.txt"), "0.0 1 1 1\n5000.0 1 1 1\n");  // more than 71 minutes apart
+  EXPECT_THROW(io::convert_events(d.file("long.txt"), d.file("out.h5")), std::runtime_error);
+  EXPECT_EQ(read_bytes(d.file("out.h5")), "old content");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(d.path())) ++files;
+  EXPECT_EQ(files, 2u) << "temporary file left behind";
+}
+
+TEST(Hdf5, EmptyStreamGivesAnEmptyFile) {
+  TempDir d;
+  auto w = io::open_writer(d.file("empty.h5"), SensorSize{640, 480});
+  w->finish();
+  const ReadResult r = read_all(d.file("empty.h5"));
+  EXPECT_TRUE(r.events.empty());
+  EXPECT_EQ(r.sensor, (SensorSize{640, 480}));
+}
+
+}  // namespace
+}  // namespace pltrack::test
