@@ -1,4 +1,4 @@
-// pltrack convert: any readable event format -> text (.txt) or pltrack binary (.bin).
+// pltrack convert: any readable event format -> text (.txt), pltrack binary (.bin) or HDF5 (.h5, .hdf5).
 #include <cstdio>
 
 #include "apps/commands.hpp"

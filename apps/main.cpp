@@ -25,8 +25,8 @@ const Command kCommands[] = {
     {"evaluate", "pltrack evaluate --tracks T.csv --truth G.csv [--summary OUT.json] [--max-angle-deg 3] "
                  "[--max-distance-px 3] [--along-margin-px 10] [--interval-us 20000] [--still-speed 5]",
      "tracking quality of tracks against ground truth, as one JSON object", cmd_evaluate},
-    {"convert", "pltrack convert IN OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--quiet]",
-     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
+    {"convert", "pltrack convert IN OUT.txt|OUT.bin|OUT.h5 [--sensor S] [--drop-invalid] [--quiet]",
+     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, HDF5) to text, pltrack binary or HDF5", cmd_convert},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
 };
@@ -38,7 +38,7 @@ void print_help() {
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
       "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
-      "EVT 3.0, AEDAT 4.0; the format is detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
+      "EVT 3.0, AEDAT 4.0, HDF5 (DSEC layout); the format is detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
 }
 
 }  // namespace

@@ -27,6 +27,8 @@ namespace pltrack::io {
 
 // The 640x480 of DSEC's cameras, for files that do not say their size.
 inline constexpr SensorSize kHdf5DefaultSensor{640, 480};
+// The largest side whose coordinates fit events/x, events/y (uint16).
+inline constexpr int kHdf5MaxSide = 65536;
 
 // True if the 8-byte HDF5 signature is in `head` at byte 0, or at 512,
 // 1024, 2048, ... (where the library puts it after a user block).

@@ -1,5 +1,6 @@
 // The HDF5 (DSEC layout) reader: four parallel 1-D datasets read in
 // hyperslabs of kChunkEvents, so memory stays bounded on any file.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -72,7 +73,7 @@ class Hdf5Reader final : public FileReader {
     };
     const int w = attribute("width"), h = attribute("height");
     if (w == 0 && h == 0) return kHdf5DefaultSensor;
-    if (w < 1 || h < 1 || w > 65536 || h > 65536) {
+    if (w < 1 || h < 1 || w > kHdf5MaxSide || h > kHdf5MaxSide) {
       validator_.fail("attributes width, height", "bad sensor size " + std::to_string(w) + "x" + std::to_string(h));
     }
     return SensorSize{w, h};

@@ -23,7 +23,7 @@ class Hdf5Writer final : public EventWriter {
  public:
   Hdf5Writer(const std::string& path, SensorSize sensor)
       : path_(path), tmp_path_(path + ".tmp-" + std::to_string(::getpid())), sensor_(sensor) {
-    if (sensor.width < 1 || sensor.height < 1 || sensor.width > 65536 || sensor.height > 65536) {
+    if (sensor.width < 1 || sensor.height < 1 || sensor.width > kHdf5MaxSide || sensor.height > kHdf5MaxSide) {
       throw std::runtime_error(path + ": sensor " + std::to_string(sensor.width) + "x" + std::to_string(sensor.height) +
                                " does not fit 16-bit coordinates");
     }
