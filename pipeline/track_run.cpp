@@ -45,26 +45,27 @@ std::string figures_text(const std::vector<BackendFigure>& figures) {
 
 namespace {
 
-std::string summary_json(const TrackOptions& o, const io::EventReader& reader, const Tracker& tracker,
-                         const RunRecorder& rec, const TrackFigures& f) {
+std::string summary_json(const TrackOptions& o, std::string_view format, SensorSize sensor,
+                         const io::ReadCounts& dropped, const Tracker& tracker, const RunRecorder& rec,
+                         const TrackFigures& f) {
   const CoreCounts& c = tracker.core().counts();
   const LifetimeFigures life = rec.lifetimes().figures();
   io::JsonObject labels;
   for (int l = 0; l < 5; ++l) labels.add(label_name(static_cast<Label>(l)), c.by_label[l]);
   io::JsonObject j;
   j.add("input", o.input)
-      .add("format", io::format_name(reader.format()))
-      .add("width", reader.sensor().width)
-      .add("height", reader.sensor().height)
+      .add("format", format)
+      .add("width", sensor.width)
+      .add("height", sensor.height)
       .add("backend", tracker.backend().name())
       .add("batch", static_cast<std::uint64_t>(o.batch))
       .add("hibernation", o.params.hibernation)
       .add("events", f.events)
       .add("events_passed_filter", f.passed_filter)
       .raw("labels", labels.str())
-      .add("dropped_outside", reader.counts().dropped_outside)
-      .add("dropped_backwards", reader.counts().dropped_backwards)
-      .add("dropped_incomplete", reader.counts().dropped_incomplete)
+      .add("dropped_outside", dropped.dropped_outside)
+      .add("dropped_backwards", dropped.dropped_backwards)
+      .add("dropped_incomplete", dropped.dropped_incomplete)
       .add("clusters_created", c.clusters_created)
       .add("lines_created", c.lines_created)
       .add("promotions_merged", c.promotions_merged)
@@ -83,60 +84,113 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
   return j.str();
 }
 
+// Hands every label and row to the recorder and to the caller's observer.
+class Tee final : public TrackerObserver {
+ public:
+  Tee(TrackerObserver& first, TrackerObserver* second) : first_(first), second_(second) {}
+  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
+    first_.on_label(index, label, object);
+    if (second_) second_->on_label(index, label, object);
+  }
+  void on_track(const TrackRow& row) override {
+    first_.on_track(row);
+    if (second_) second_->on_track(row);
+  }
+
+ private:
+  TrackerObserver& first_;
+  TrackerObserver* second_;
+};
+
 }  // namespace
 
-TrackFigures run_track(const TrackOptions& o) {
-  o.params.validate();
-  auto reader = io::open_events(o.input, o.reader);
-  const SensorSize sensor = reader->sensor();
-  RunRecorder recorder(o.tracks_path, o.labels_path);
-  std::unique_ptr<Backend> backend = BackendFactory(o.backend_options).make(o.backend, sensor, o.params);
-  Backend* const driven = backend.get();
-  Tracker tracker(sensor, o.params, std::move(backend), &recorder, o.batch);
+struct TrackRun::State {
+  State(const TrackOptions& o, SensorSize s, TrackerObserver* also)
+      : options(o),
+        sensor(s),
+        recorder(o.tracks_path, o.labels_path),
+        tee(recorder, also),
+        tracker(s, o.params, keep(BackendFactory(o.backend_options).make(o.backend, s, o.params)), &tee, o.batch) {}
 
-  // Wall time is measured around the algorithm, never used inside it.
-  const auto start = std::chrono::steady_clock::now();
-  EventBatch batch;
-  const std::size_t read_size = read_chunk_for(o.batch);
-  std::uint64_t pushed = 0;
+  // Remembers the backend the tracker will own (feed() drives some directly).
+  std::unique_ptr<Backend> keep(std::unique_ptr<Backend> b) {
+    driven = b.get();
+    return b;
+  }
+
   // Before the tracker sees a batch: the time origin of --relative-time
   // (rows of that batch already use it) and the progress line.
-  const auto before_push = [&](const EventBatch& b) {
-    if (pushed == 0 && o.relative_time) recorder.set_relative_time(b.t[0]);
+  void before_push(const EventBatch& b) {
+    if (pushed == 0 && !b.empty() && options.relative_time) recorder.set_relative_time(b.t[0]);
     pushed += b.size();
-    if (o.progress) o.progress(pushed);
-  };
-#ifdef PLTRACK_HAVE_TBB
-  if (auto* tbb_backend = dynamic_cast<TbbBackend*>(driven)) {
-    feed_pipelined(*reader, tracker, *tbb_backend, read_size, before_push);  // decoding and filtering overlap tracking
-  } else
-#endif
-  {
-    (void)driven;
-    while (reader->next_batch(batch, read_size)) {
-      before_push(batch);
-      tracker.push(batch);
-    }
+    if (options.progress) options.progress(pushed);
   }
+
+  TrackOptions options;
+  SensorSize sensor;
+  RunRecorder recorder;
+  Tee tee;
+  Backend* driven = nullptr;  // owned by tracker
+  Tracker tracker;
+  std::uint64_t pushed = 0;
+  std::chrono::steady_clock::time_point start;
+};
+
+TrackRun::TrackRun(const TrackOptions& o, SensorSize sensor, TrackerObserver* also) {
+  o.params.validate();
+  s_ = std::make_unique<State>(o, sensor, also);
+  // Wall time is measured around the algorithm, never used inside it.
+  s_->start = std::chrono::steady_clock::now();
+}
+
+TrackRun::~TrackRun() = default;
+
+void TrackRun::push(const EventBatch& events) {
+  s_->before_push(events);
+  s_->tracker.push(events);
+}
+
+void TrackRun::feed(io::EventReader& reader, std::size_t read_size) {
+#ifdef PLTRACK_HAVE_TBB
+  // The tbb backend overlaps decoding and filtering with tracking.
+  if (auto* tbb_backend = dynamic_cast<TbbBackend*>(s_->driven)) {
+    feed_pipelined(reader, s_->tracker, *tbb_backend, read_size, [&](const EventBatch& b) { s_->before_push(b); });
+    return;
+  }
+#endif
+  EventBatch batch;
+  while (reader.next_batch(batch, read_size)) push(batch);
+}
+
+TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& counts) {
+  Tracker& tracker = s_->tracker;
   tracker.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s_->start).count();
 
   TrackFigures f;
   const CoreCounts& c = tracker.core().counts();
   f.events = c.events;
   f.passed_filter = c.events - c.by_label[static_cast<int>(Label::Filtered)];
-  const LifetimeFigures life = recorder.lifetimes().figures();
+  const LifetimeFigures life = s_->recorder.lifetimes().figures();
   f.lines_with_id = life.ids;
   f.mean_lifetime_s = life.mean_s;
   f.median_lifetime_s = life.median_s;
   f.wall_s = wall;
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
-  f.track_rows = recorder.track_rows();
-  f.summary_json = summary_json(o, *reader, tracker, recorder, f);
+  f.track_rows = s_->recorder.track_rows();
+  f.summary_json = summary_json(s_->options, format, s_->sensor, counts, tracker, s_->recorder, f);
   f.backend_figures = tracker.backend().figures();
-  recorder.commit();
-  if (!o.summary_path.empty()) io::write_file_atomic(o.summary_path, f.summary_json + "\n");
+  s_->recorder.commit();
+  if (!s_->options.summary_path.empty()) io::write_file_atomic(s_->options.summary_path, f.summary_json + "\n");
   return f;
+}
+
+TrackFigures run_track(const TrackOptions& o, TrackerObserver* also) {
+  o.params.validate();
+  auto reader = io::open_events(o.input, o.reader);
+  TrackRun run(o, reader->sensor(), also);
+  run.feed(*reader, read_chunk_for(o.batch));
+  return run.finish(io::format_name(reader->format()), reader->counts());
 }
 
 }  // namespace pltrack

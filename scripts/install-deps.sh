@@ -9,9 +9,11 @@ PACKAGES=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   liblz4-dev libzstd-dev nlohmann-json3-dev
   time  # /usr/bin/time: peak RSS in scripts/bench.sh
+  libhdf5-dev                           # HDF5 (DSEC layout) reader and writer
+  python3-dev python3-numpy pybind11-dev python3-h5py   # the Python module and its tests
   clang-14 libclang-rt-14-dev
   libpng-dev libgif-dev ffmpeg          # pltrack render: PNG, GIF, mp4
-  python3-matplotlib python3-numpy      # tools/plot.py (for /usr/bin/python3)
+  python3-matplotlib                    # tools/plot.py (for /usr/bin/python3)
 )
 
 missing=()
