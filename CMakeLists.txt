@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS ON)   # __int128 for exact moment sums
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every static library also goes into the Python module (a shared object):
+# position-independent code throughout (outputs do not depend on it).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(PLTRACK_WERROR "Treat warnings as errors" OFF)
 option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)

@@ -30,12 +30,5 @@ endif()
 pybind11_add_module(pltrack_python module.cpp arrays.cpp)
 set_target_properties(pltrack_python PROPERTIES OUTPUT_NAME pltrack LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(pltrack_python PRIVATE pltrack_pipeline)
-# The static libraries go into a shared module: position-independent code
-# (on x86-64 it costs nothing measurable, and outputs do not depend on it).
-foreach(lib pltrack_io pltrack_tracker pltrack_reference pltrack_pipeline pltrack_opencl)
-  if(TARGET ${lib})
-    set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  endif()
-endforeach()
 # For tests/python: the interpreter the module is built for.
 set(PLTRACK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
