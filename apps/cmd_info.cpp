@@ -1,12 +1,42 @@
 // pltrack info: the figures of an event file, as one JSON object.
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "core/batching.hpp"
 #include "apps/commands.hpp"
 #include "apps/common.hpp"
 #include "io/json.hpp"
+#include "io/rosbag_format.hpp"
 
 namespace pltrack::cli {
+
+namespace {
+
+// A bag's topics (all: info has read the whole file) and the one read;
+// connections of one topic (several publishers) count as one.
+void add_topics(io::JsonObject& j, const std::vector<io::BagTopic>& connections) {
+  std::vector<io::BagTopic> topics;
+  for (const io::BagTopic& c : connections) {
+    auto same = std::find_if(topics.begin(), topics.end(), [&](const io::BagTopic& t) { return t.topic == c.topic; });
+    if (same == topics.end()) {
+      topics.push_back(c);
+    } else {
+      same->messages += c.messages;
+    }
+  }
+  std::string list = "[";
+  for (const io::BagTopic& t : topics) {
+    io::JsonObject o;
+    o.add("topic", t.topic).add("type", t.type).add("messages", t.messages).add("events", t.events);
+    if (list.size() > 1) list += ",";
+    list += o.str();
+    if (t.selected) j.add("topic", t.topic);
+  }
+  j.raw("topics", list + "]");
+}
+
+}  // namespace
 
 int cmd_info(Args& args) {
   const io::ReaderOptions options = take_reader_options(args);
@@ -41,6 +71,7 @@ int cmd_info(Args& args) {
       .add("dropped_outside", c.dropped_outside)
       .add("dropped_backwards", c.dropped_backwards)
       .add("dropped_incomplete", c.dropped_incomplete);
+  if (auto topics = io::bag_topics(*reader)) add_topics(j, *topics);
   std::printf("%s\n", j.str().c_str());
   return 0;
 }

@@ -14,6 +14,7 @@ inline io::ReaderOptions take_reader_options(Args& args) {
     if (!o.sensor) throw UsageError("bad --sensor \"" + *s + "\": " + io::sensor_names_help());
   }
   o.drop_invalid = args.flag("--drop-invalid");
+  o.topic = args.value("--topic").value_or("");
   return o;
 }
 

@@ -1,6 +1,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET GLOBAL liblz4)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
+find_package(BZip2 REQUIRED)  # libbz2-dev: bz2 chunks of ROS bags
 find_package(nlohmann_json 3.10 REQUIRED)  # nlohmann-json3-dev: parsing of parameter files
 
 add_library(pltrack_io
@@ -13,9 +14,10 @@ add_library(pltrack_io
   evt3_format.cpp
   decompress.cpp
   aedat4_format.cpp
+  rosbag_format.cpp
   open.cpp
   convert.cpp
   json.cpp
 )
 target_include_directories(pltrack_io PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD nlohmann_json::nlohmann_json)
+target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgConfig::ZSTD BZip2::BZip2 nlohmann_json::nlohmann_json)

@@ -196,7 +196,10 @@ class Aedat4Reader final : public FileReader {
       }
       file_.seek(at);
       std::uint8_t h[8];
-      if (!file_.read_exact(h, 8)) validator_.fail(byte_at(at), "truncated packet header");
+      const std::size_t got = file_.read(h, 8);
+      // A stream (stdin) has no known end: its end between packets is the end of the events.
+      if (got == 0 && file_.is_stream() && data_table_ < 0) return false;
+      if (got != 8) validator_.fail(byte_at(at), "truncated packet header");
       const std::int64_t stream = get_le_signed(h, 4);
       const std::int64_t size = get_le_signed(h + 4, 4);
       if (size < 0 || static_cast<std::uint64_t>(size) > kAedat4MaxPacketBytes) {

@@ -39,7 +39,8 @@ class BinaryReader final : public FileReader {
     if (t_base_ < -(Micros{1} << 60) || t_base_ > (Micros{1} << 60)) validator_.fail(byte_at(16), "t_base out of range");
     validator_.set_sensor(options.sensor.value_or(s));
     const std::uint64_t body = file_.size() - kBinaryHeaderBytes;
-    if (file_.size() < kBinaryHeaderBytes || body % 8 != 0) {
+    // A stream's size is unknown: a partial last record shows up in refill().
+    if (!file_.is_stream() && (file_.size() < kBinaryHeaderBytes || body % 8 != 0)) {
       validator_.fail(byte_at(kBinaryHeaderBytes + body / 8 * 8),
                       "truncated event record (file size is not 24 + 8 n bytes)");
     }

@@ -2,16 +2,41 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include "io/input_error.hpp"
 
 namespace pltrack::io {
 
+namespace {
+
+// What has come from standard input so far: its first bytes (kept so that
+// detection and the reader can both read the header) and the total count.
+struct StdinState {
+  std::vector<unsigned char> head;
+  std::uint64_t consumed = 0;
+};
+
+StdinState& stdin_state() {
+  static StdinState s;
+  return s;
+}
+
+}  // namespace
+
 InputFile::InputFile(const std::string& path) : path_(path) {
+  if (path == kStdinPath) {
+    path_ = "stdin";
+    f_ = stdin;
+    stream_ = true;
+    size_ = kStreamSize;
+    return;
+  }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not an event file");
   f_ = std::fopen(path.c_str(), "rb");
@@ -24,10 +49,49 @@ InputFile::InputFile(const std::string& path) : path_(path) {
 }
 
 InputFile::~InputFile() {
-  if (f_) std::fclose(f_);
+  if (f_ && !stream_) std::fclose(f_);
+}
+
+std::size_t InputFile::read_stream(unsigned char* dst, std::size_t n) {
+  StdinState& s = stdin_state();
+  std::size_t done = 0;
+  while (done < n) {
+    if (offset_ < s.head.size()) {
+      const std::size_t k = std::min<std::size_t>(n - done, static_cast<std::size_t>(s.head.size() - offset_));
+      std::memcpy(dst + done, s.head.data() + offset_, k);
+      done += k;
+      offset_ += k;
+      continue;
+    }
+    if (offset_ < s.consumed) {
+      throw InputError(path_ + ": byte " + std::to_string(offset_) +
+                       ": cannot read standard input twice past its first " + std::to_string(kStdinReplayBytes) +
+                       " bytes");
+    }
+    unsigned char discard[4096];
+    const bool skipping = offset_ > s.consumed;  // a forward seek, done lazily
+    unsigned char* to = skipping ? discard : dst + done;
+    const std::size_t want =
+        skipping ? static_cast<std::size_t>(std::min<std::uint64_t>(sizeof discard, offset_ - s.consumed)) : n - done;
+    const std::size_t got = std::fread(to, 1, want, f_);
+    if (got < want && std::ferror(f_)) throw InputError(path_ + ": read error at byte " + std::to_string(s.consumed + got));
+    // Still capturing the head only while nothing has gone past it.
+    if (s.head.size() == s.consumed && s.head.size() < kStdinReplayBytes) {
+      const std::size_t keep = std::min<std::size_t>(got, kStdinReplayBytes - s.head.size());
+      s.head.insert(s.head.end(), to, to + keep);
+    }
+    s.consumed += got;
+    if (!skipping) {
+      done += got;
+      offset_ += got;
+    }
+    if (got < want) break;  // end of input
+  }
+  return done;
 }
 
 std::size_t InputFile::read(void* dst, std::size_t n) {
+  if (stream_) return read_stream(static_cast<unsigned char*>(dst), n);
   const std::size_t got = std::fread(dst, 1, n, f_);
   if (got < n && std::ferror(f_)) throw InputError(path_ + ": read error at byte " + std::to_string(offset_ + got));
   offset_ += got;
@@ -37,6 +101,14 @@ std::size_t InputFile::read(void* dst, std::size_t n) {
 bool InputFile::read_exact(void* dst, std::size_t n) { return read(dst, n) == n; }
 
 void InputFile::seek(std::uint64_t offset) {
+  if (stream_) {
+    const StdinState& s = stdin_state();
+    if (offset > s.head.size() && offset < s.consumed) {
+      throw InputError(path_ + ": cannot go back to byte " + std::to_string(offset) + " of standard input");
+    }
+    offset_ = offset;  // forwards: read_stream() discards up to here
+    return;
+  }
   if (std::fseek(f_, static_cast<long>(offset), SEEK_SET) != 0) {
     throw InputError(path_ + ": cannot seek to byte " + std::to_string(offset));
   }

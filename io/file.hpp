@@ -10,9 +10,12 @@
 
 namespace pltrack::io {
 
+// "-" reads standard input (a pipe): see is_stream().
+inline constexpr const char* kStdinPath = "-";
+
 class InputFile {
  public:
-  // Throws InputError if the file cannot be opened.
+  // Throws InputError if the file cannot be opened. "-" is standard input.
   explicit InputFile(const std::string& path);
   ~InputFile();
   InputFile(const InputFile&) = delete;
@@ -22,16 +25,31 @@ class InputFile {
   std::size_t read(void* dst, std::size_t n);
   // Reads exactly n bytes or returns false (end of file first).
   bool read_exact(void* dst, std::size_t n);
+  // On standard input: backwards only within the replayed head (see
+  // is_stream()), forwards by reading and discarding.
   void seek(std::uint64_t offset);
   std::uint64_t offset() const { return offset_; }
+  // On standard input: kStreamSize (unknown), so that size checks pass and
+  // a short input shows up as a truncated read instead.
   std::uint64_t size() const { return size_; }
+  // The name errors give: the path, or "stdin".
   const std::string& path() const { return path_; }
+  // Standard input: every InputFile on it starts at byte 0 and replays the
+  // first kStdinReplayBytes read by any of them (format detection, then the
+  // reader's header); past those, the bytes can be read once, in order.
+  bool is_stream() const { return stream_; }
+
+  static constexpr std::uint64_t kStreamSize = std::uint64_t{1} << 62;
+  static constexpr std::size_t kStdinReplayBytes = std::size_t{1} << 20;
 
  private:
+  std::size_t read_stream(unsigned char* dst, std::size_t n);
+
   std::string path_;
   std::FILE* f_ = nullptr;
   std::uint64_t offset_ = 0;
   std::uint64_t size_ = 0;
+  bool stream_ = false;
 };
 
 // Writes to "<path>.tmp-<pid>" and renames onto <path> in commit(), so an

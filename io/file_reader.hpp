@@ -20,8 +20,9 @@ class FileReader : public EventReader {
 
  protected:
   // `sensor`: the size until the header says otherwise (set_sensor).
+  // Errors name file_.path(): "stdin" for standard input.
   FileReader(const std::string& path, const ReaderOptions& options, Format format, SensorSize sensor)
-      : file_(path), validator_(path, sensor, options.drop_invalid), format_(format) {}
+      : file_(path), validator_(file_.path(), sensor, options.drop_invalid), format_(format) {}
 
   InputFile file_;
   EventValidator validator_;

@@ -10,6 +10,7 @@
 #include "io/file.hpp"
 #include "io/prophesee_header.hpp"
 #include "io/reader.hpp"
+#include "io/rosbag_format.hpp"
 #include "io/text_format.hpp"
 #include "io/writer.hpp"
 
@@ -22,6 +23,7 @@ std::string_view format_name(Format f) {
     case Format::Evt2: return "evt2";
     case Format::Evt3: return "evt3";
     case Format::Aedat4: return "aedat4";
+    case Format::Rosbag: return "rosbag";
   }
   return "unknown";
 }
@@ -51,16 +53,22 @@ Format detect_format(const std::string& path) {
   std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(f.size() + 1, kPropheseeMaxHeaderBytes)), '\0');
   const std::size_t n = f.read(head.data(), head.size());
   head.resize(n);
-  if (n == 0) throw InputError(path + ": empty file (no events)");
+  if (n == 0) throw InputError(f.path() + ": empty file (no events)");
   if (starts_with(head.data(), n, std::string_view(kBinaryMagic, 8))) return Format::Binary;
+  // Before text: a bag starts with a printable line.
+  if (starts_with(head.data(), n, std::string_view(kRosbagMagic, kRosbagMagicBytes))) return Format::Rosbag;
+  if (starts_with(head.data(), n, "#ROSBAG V")) {
+    throw InputError(f.path() + ": byte 0: ROS bag version " + head.substr(9, std::min<std::size_t>(n, 16) - 9) +
+                     " (only 2.0 is supported)");
+  }
   if (starts_with(head.data(), n, "#!AER-DAT4.0")) return Format::Aedat4;
   if (head[0] == '%') {
     const PropheseeHeader h = parse_prophesee_header(head, n < kPropheseeMaxHeaderBytes, path);
     if (h.format) return *h.format;
-    throw InputError(path + ": byte 0: Prophesee RAW header without an EVT 2.0 / 3.0 version line");
+    throw InputError(f.path() + ": byte 0: Prophesee RAW header without an EVT 2.0 / 3.0 version line");
   }
   if (looks_like_text(head.data(), std::min<std::size_t>(n, 4096))) return Format::Text;
-  throw InputError(path + ": byte 0: unknown event file format (expected text, pltrack binary, EVT 2.0/3.0 or AEDAT 4.0)");
+  throw InputError(f.path() + ": byte 0: unknown event file format (expected text, pltrack binary, EVT 2.0/3.0, AEDAT 4.0 or ROS bag)");
 }
 
 std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOptions& options) {
@@ -71,6 +79,7 @@ std::unique_ptr<EventReader> open_events(const std::string& path, const ReaderOp
     case Format::Evt2: return open_evt2_reader(path, options);
     case Format::Evt3: return open_evt3_reader(path, options);
     case Format::Aedat4: return open_aedat4_reader(path, options);
+    case Format::Rosbag: return open_rosbag_reader(path, options);
   }
   throw InputError(path + ": unknown format");
 }

@@ -14,7 +14,7 @@
 
 namespace pltrack::io {
 
-enum class Format { Text, Binary, Evt2, Evt3, Aedat4 };
+enum class Format { Text, Binary, Evt2, Evt3, Aedat4, Rosbag };
 
 std::string_view format_name(Format f);
 
@@ -25,6 +25,8 @@ struct ReaderOptions {
   // decoder cannot complete (counted in ReadCounts) instead of stopping
   // with an error.
   bool drop_invalid = false;
+  // ROS bags: the topic to read (empty: the first event topic).
+  std::string topic;
 };
 
 struct ReadCounts {

@@ -1,7 +1,10 @@
 #include "pipeline/recorder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
 
 namespace pltrack {
 
@@ -44,7 +47,11 @@ LifetimeFigures LifetimeStats::figures() const {
 }
 
 RunRecorder::RunRecorder(const std::string& tracks_path, const std::string& labels_path) {
-  if (!tracks_path.empty()) {
+  if (tracks_path == io::kStdinPath) {
+    live_ = true;
+    track_buf_ = kTrackCsvHeader;
+    flush_live();  // the reader behind the pipe sees the columns at once
+  } else if (!tracks_path.empty()) {
     tracks_ = std::make_unique<io::AtomicOutputFile>(tracks_path);
     track_buf_ = kTrackCsvHeader;
   }
@@ -73,12 +80,27 @@ void RunRecorder::on_label(std::uint64_t index, Label label, std::int64_t object
 void RunRecorder::on_track(const TrackRow& row) {
   lifetimes_.observe(row.id, row.t);
   ++track_rows_;
+  if (live_) {
+    if (row.t != last_row_t_) flush_live();  // a row of a new tick: the previous tick is done
+    last_row_t_ = row.t;
+    append_track_csv(track_buf_, row);
+    return;
+  }
   if (!tracks_) return;
   append_track_csv(track_buf_, row);
   flush_if_large(track_buf_, *tracks_);
 }
 
+void RunRecorder::flush_live() {
+  if (!live_ || track_buf_.empty()) return;
+  if (std::fwrite(track_buf_.data(), 1, track_buf_.size(), stdout) != track_buf_.size() || std::fflush(stdout) != 0) {
+    throw std::runtime_error(std::string("standard output: write failed: ") + std::strerror(errno));
+  }
+  track_buf_.clear();
+}
+
 void RunRecorder::commit() {
+  flush_live();
   if (tracks_) {
     tracks_->write(track_buf_);
     track_buf_.clear();

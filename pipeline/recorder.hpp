@@ -41,10 +41,15 @@ class LifetimeStats {
 
 class RunRecorder final : public TrackerObserver {
  public:
-  // Empty paths: that output is not written.
+  // Empty paths: that output is not written. Tracks path "-": standard
+  // output, live: each check tick's rows are written (and flushed) once the
+  // tick is done, i.e. when a row of a later tick comes or flush_live() is
+  // called, instead of atomically at the end.
   RunRecorder(const std::string& tracks_path, const std::string& labels_path);
   void on_label(std::uint64_t index, Label label, std::int64_t object) override;
   void on_track(const TrackRow& row) override;
+  // Live tracks: writes the rows so far to standard output now.
+  void flush_live();
   // Moves the finished files into place.
   void commit();
 
@@ -55,6 +60,8 @@ class RunRecorder final : public TrackerObserver {
   void flush_if_large(std::string& buf, io::AtomicOutputFile& f);
 
   std::unique_ptr<io::AtomicOutputFile> tracks_;
+  bool live_ = false;
+  Micros last_row_t_ = 0;
   std::unique_ptr<io::AtomicOutputFile> labels_;
   std::string track_buf_;
   std::string label_buf_;

@@ -1,5 +1,6 @@
 #include "pipeline/track_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <variant>
@@ -76,7 +77,23 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
   j.raw("params", params_to_json(o.params));
   // Timing last: everything before it is deterministic.
   j.add("wall_s", f.wall_s).add("events_per_s", f.events_per_s, 1);
+  // Live input only (files keep their summary bytes): the delay figures.
+  if (o.input == io::kStdinPath) {
+    j.add("delay_chunks", f.delay_chunks)
+        .add("delay_median_ms", f.delay_median_s * 1e3, 3)
+        .add("delay_p99_ms", f.delay_p99_s * 1e3, 3);
+  }
   return j.str();
+}
+
+// Median and 99th percentile (nearest rank) of the delays.
+void delay_figures(std::vector<double> d, TrackFigures& f) {
+  f.delay_chunks = d.size();
+  if (d.empty()) return;
+  std::sort(d.begin(), d.end());
+  const std::size_t h = d.size() / 2;
+  f.delay_median_s = d.size() % 2 ? d[h] : (d[h - 1] + d[h]) / 2.0;
+  f.delay_p99_s = d[(d.size() * 99 + 99) / 100 - 1];
 }
 
 }  // namespace
@@ -92,7 +109,16 @@ TrackFigures run_track(const TrackOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
   const std::size_t read_size = read_chunk_for(o.batch);
-  while (reader->next_batch(batch, read_size)) tracker.push(batch);
+  std::vector<double> delays;
+  while (reader->next_batch(batch, read_size)) {
+    const auto arrived = std::chrono::steady_clock::now();
+    const std::uint64_t rows_before = recorder.track_rows();
+    tracker.push(batch);
+    recorder.flush_live();
+    if (recorder.track_rows() != rows_before) {
+      delays.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count());
+    }
+  }
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -107,6 +133,7 @@ TrackFigures run_track(const TrackOptions& o) {
   f.wall_s = wall;
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = recorder.track_rows();
+  delay_figures(std::move(delays), f);
   f.summary_json = summary_json(o, *reader, tracker, recorder, f);
   f.backend_figures = tracker.backend().figures();
   recorder.commit();

@@ -23,7 +23,7 @@ struct TrackOptions {
   std::string backend = "reference";
   std::size_t batch = kDefaultMicrobatch;  // max events per microbatch (core/batching.hpp)
   BackendOptions backend_options;
-  std::string tracks_path;      // empty: not written
+  std::string tracks_path;      // empty: not written; "-": standard output, per tick
   std::string labels_path;
   std::string summary_path;
 };
@@ -37,6 +37,11 @@ struct TrackFigures {
   double wall_s = 0;
   double events_per_s = 0;
   std::uint64_t track_rows = 0;
+  // Processing delay: wall time from a read chunk's arrival to the writing
+  // of the last rows it produced, over the chunks that produced rows.
+  std::uint64_t delay_chunks = 0;
+  double delay_median_s = 0;
+  double delay_p99_s = 0;
   std::string summary_json;  // what --summary writes
   std::vector<BackendFigure> backend_figures;  // the backend's own figures (also in the summary)
 };
