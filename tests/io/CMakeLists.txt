@@ -1,3 +1,4 @@
+find_package(BZip2 REQUIRED)  # the test bag writer compresses bz2 chunks
 pltrack_add_test(test_io
   SOURCES
     test_shared_data.cpp
@@ -7,4 +8,6 @@ pltrack_add_test(test_io
     test_aedat4.cpp
     test_cross_format.cpp
     test_cli.cpp
-  LIBS pltrack_pipeline PkgConfig::LZ4 PkgConfig::ZSTD)
+    test_rosbag.cpp
+    test_stdin.cpp
+  LIBS pltrack_pipeline PkgConfig::LZ4 PkgConfig::ZSTD BZip2::BZip2)

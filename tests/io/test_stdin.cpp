@@ -1,0 +1,136 @@
+// Live input: `pltrack track -` reads any format from a pipe and gives the
+// same tracks as the file; `--tracks -` writes rows while input still comes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+
+#include "tests/io/bag_writer.hpp"
+#include "tests/io/io_test_util.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace pltrack::test {
+namespace {
+
+struct ShellRun {
+  int rc = -1;
+  std::string out, err;
+};
+
+// Runs a bash script in which $P is the binary under test.
+ShellRun sh(const TempDir& d, const std::string& line) {
+  write_bytes(d.file("run.sh"), "P='" + std::string(PLTRACK_BINARY) + "'\n" + line + "\n");
+  const std::string cmd = "bash '" + d.file("run.sh") + "' >'" + d.file("stdout") + "' 2>'" + d.file("stderr") + "'";
+  const int status = std::system(cmd.c_str());
+  ShellRun r;
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_bytes(d.file("stdout"));
+  r.err = read_bytes(d.file("stderr"));
+  return r;
+}
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+// The summary without the members that differ between a file and a pipe:
+// the input's name and the timing (wall, rate, delays).
+std::string comparable(std::string s) {
+  for (const char* key : {"input", "wall_s", "events_per_s", "delay_chunks", "delay_median_ms", "delay_p99_ms"}) {
+    s = std::regex_replace(s, std::regex(",? ?\"" + std::string(key) + "\": (\"[^\"]*\"|[0-9.e+-]+)"), "");
+  }
+  return s;
+}
+
+struct Input {
+  std::string file;  // under the shared data, or a bag made here
+  std::string options;
+};
+
+// Every reader, from a pipe: the same tracks, labels and summary as from the file.
+TEST(Stdin, TrackFromAPipeGivesTheFilesBytes) {
+  TempDir d;
+  // A bag of a real recording (see test_rosbag.cpp), and the pltrack binary format.
+  io::ReaderOptions davis;
+  davis.sensor = SensorSize{240, 180};
+  const ReadResult text = read_all(data_file("ecd/slider_depth.txt"), davis);
+  BagWriter w("lz4", 64 * 1024);
+  w.connection(0, "/dvs/events", "dvs_msgs/EventArray");
+  for (std::size_t i = 0; i < text.events.size(); i += 500) {
+    const std::vector<Event> part(text.events.begin() + static_cast<std::ptrdiff_t>(i),
+                                  text.events.begin() + static_cast<std::ptrdiff_t>(std::min(text.events.size(), i + 500)));
+    w.message(0, 0, event_array_msg(240, 180, part));
+  }
+  write_bytes(d.file("slider.bag"), w.finish());
+  ASSERT_EQ(sh(d, "\"$P\" convert " + q(data_file("ecd/slider_depth.txt")) + " " + q(d.file("slider.bin")) +
+                      " --sensor 240x180 --quiet").rc, 0);
+  const std::vector<Input> inputs = {
+      {data_file("davis346_apriltag.txt"), ""},     {data_file("ecd/slider_depth.txt"), "--sensor 240x180"},
+      {data_file("gen4_street_evt3.raw"), ""},      {data_file("vga_evt2.raw"), ""},
+      {data_file("davis346_road.aedat4"), ""},      {d.file("slider.bag"), ""},
+      {d.file("slider.bin"), ""},
+  };
+  std::size_t rows = 0;
+  for (const Input& in : inputs) {
+    SCOPED_TRACE(in.file);
+    const std::string outs = " --tracks " + q(d.file("t1.csv")) + " --labels " + q(d.file("l1.csv")) + " --summary " +
+                             q(d.file("s1.json")) + " --quiet " + in.options;
+    const ShellRun file = sh(d, "\"$P\" track " + q(in.file) + outs);
+    ASSERT_EQ(file.rc, 0) << file.err;
+    const ShellRun piped = sh(d, "cat " + q(in.file) + " | \"$P\" track - --tracks - --labels " + q(d.file("l2.csv")) +
+                               " --summary " + q(d.file("s2.json")) + " --quiet " + in.options);
+    ASSERT_EQ(piped.rc, 0) << piped.err;
+    const std::string tracks = read_bytes(d.file("t1.csv"));
+    rows += static_cast<std::size_t>(std::count(tracks.begin(), tracks.end(), '\n'));
+    EXPECT_EQ(piped.out, tracks);
+    EXPECT_EQ(read_bytes(d.file("l2.csv")), read_bytes(d.file("l1.csv")));
+    const std::string s1 = read_bytes(d.file("s1.json")), s2 = read_bytes(d.file("s2.json"));
+    EXPECT_EQ(comparable(s2), comparable(s1));
+    EXPECT_NE(s2.find("\"delay_median_ms\": "), std::string::npos) << s2;
+    EXPECT_NE(s2.find("\"delay_p99_ms\": "), std::string::npos) << s2;
+    EXPECT_EQ(s1.find("delay_"), std::string::npos) << "file summaries keep their bytes";
+  }
+  EXPECT_GT(rows, 100u) << "the recordings gave tracks to compare";
+}
+
+TEST(Stdin, InfoReadsAPipe) {
+  TempDir d;
+  const ShellRun r = sh(d, "cat " + q(data_file("gen4_street_evt3.raw")) + " | \"$P\" info -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("\"events\": 219596, \"on\": 115532, \"sum_x\": 159113225, \"sum_y\": 85638051"), std::string::npos)
+      << r.out;
+}
+
+// Bad input on a pipe: an error naming stdin and the byte, non-zero exit.
+TEST(Stdin, BadInputNamesStdinAndTheByte) {
+  TempDir d;
+  write_bytes(d.file("bad.raw"), std::string("% evt 3.0\n% geometry 10x10\n") + std::string("\x01\x90", 2));
+  write_bytes(d.file("garbage"), std::string("\x00\x01\x02\x03", 4));
+  ShellRun r = sh(d, "cat " + q(d.file("bad.raw")) + " | \"$P\" track - --tracks -");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("stdin: byte 27: reserved EVT 3.0 word type 0x9"), std::string::npos) << r.err;
+  r = sh(d, "cat " + q(d.file("garbage")) + " | \"$P\" info -");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("stdin: byte 0: unknown event file format"), std::string::npos) << r.err;
+  r = sh(d, "\"$P\" info - < /dev/null");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("stdin: empty file"), std::string::npos) << r.err;
+}
+
+// Rows come out while the pipe is still open: the first row is written
+// before the second half of the recording is sent (3 s later).
+TEST(Stdin, TracksToStdoutComeWhileInputStillArrives) {
+  TempDir d;
+  const std::string all = read_bytes(data_file("davis346_apriltag.txt"));
+  const std::size_t half = all.find('\n', all.size() / 2) + 1;
+  write_bytes(d.file("a.txt"), all.substr(0, half));
+  write_bytes(d.file("b.txt"), all.substr(half));
+  const ShellRun r = sh(d, "{ cat " + q(d.file("a.txt")) + "; sleep 3; date +%s%N > " + q(d.file("sent")) + "; cat " +
+                          q(d.file("b.txt")) + "; } | \"$P\" track - --tracks - --quiet | { read -r header; read -r row; date +%s%N > " +
+                          q(d.file("first")) + "; cat > /dev/null; }");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const long long sent = std::stoll(read_bytes(d.file("sent")));
+  const long long first = std::stoll(read_bytes(d.file("first")));
+  EXPECT_LT(first, sent) << "the first track row came only after the whole input";
+}
+
+}  // namespace
+}  // namespace pltrack::test
