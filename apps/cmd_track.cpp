@@ -66,6 +66,10 @@ int cmd_track(Args& args) {
                  o.input.c_str(), static_cast<unsigned long long>(f.events),
                  static_cast<unsigned long long>(f.passed_filter), static_cast<unsigned long long>(f.lines_with_id),
                  f.mean_lifetime_s, f.median_lifetime_s, f.wall_s, f.events_per_s, o.backend.c_str());
+    if (o.input == "-") {
+      std::fprintf(stderr, "processing delay (chunk read -> its rows written) over %llu chunks: median %.3f ms, p99 %.3f ms\n",
+                   static_cast<unsigned long long>(f.delay_chunks), f.delay_median_s * 1e3, f.delay_p99_s * 1e3);
+    }
     if (!f.backend_figures.empty())
       std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), figures_text(f.backend_figures).c_str());
   }

@@ -11,11 +11,12 @@ namespace pltrack::cli {
 namespace {
 
 const Command kCommands[] = {
-    {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
-     "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
-    {"track", "pltrack track FILE [--sensor S] [--backend reference|opencl] [--batch N] [--device N] "
+    {"info", "pltrack info FILE|- [--sensor S] [--drop-invalid] [--topic NAME]",
+     "print one JSON object with the file's event figures (events, on, sums, times, size, format; a bag's topics)",
+     cmd_info},
+    {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend reference|opencl] [--batch N] [--device N] "
               "[--kernels-dir DIR] [--no-hibernation] [--params F.json] "
-              "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
+              "[--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv] [--summary OUT.json]",
      "run the line tracker over an event file", cmd_track},
     {"params", "pltrack params [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
@@ -38,7 +39,9 @@ void print_help() {
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
       "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
-      "EVT 3.0, AEDAT 4.0; the format is detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
+      "EVT 3.0, AEDAT 4.0, ROS bag 2.0 (--topic; default: the first event topic); the format is detected from the\n"
+      "content. FILE - reads standard input (a pipe); --tracks - writes the rows to standard output tick by tick.\n"
+      "Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/io/bag_writer.hpp"
 #include "tests/io/sample_files.hpp"
 
 namespace fs = std::filesystem;
@@ -65,8 +66,28 @@ int main(int argc, char** argv) {
   put(aedat, "notable.aedat4",
       aedat_file(0, {{0, "EVTS", 346, 260}, {2, "IMUS"}}, {{2, "imu"}, {0, aedat_event_packet({{5, 1, 1, true}})}}, false));
 
+  const fs::path bag = out / "rosbag";
+  for (const char* comp : {"none", "lz4", "bz2"}) {
+    pltrack::test::BagWriter w(comp, 200);
+    w.connection(0, "/imu", "sensor_msgs/Imu");
+    w.connection(1, "/dvs/events", "dvs_msgs/EventArray");
+    w.message(0, 0, "imu");
+    w.message(1, 1000, pltrack::test::event_array_msg(346, 260, {{1, 0, 0, 1}, {2, 345, 259, 0}}));
+    w.message(1, 2000, pltrack::test::event_array_msg(346, 260, {{3, 5, 5, 1}}));
+    put(bag, std::string("dvs_") + comp + ".bag", w.finish());
+  }
+  pltrack::test::BagWriter p("none", 4096, false);
+  p.connection(0, "/events", "event_camera_msgs/EventPacket");
+  p.message(0, 0, pltrack::test::event_packet_msg(1280, 720, Evt3("").time(0x123456).addr_y(7).addr_x(100, 1).base_x(200, 0).bytes));
+  p.message(0, 1, pltrack::test::event_packet_msg(1280, 720, Evt3("").vect12(0x805).time_low(0x457).addr_x(1279, 0).bytes));
+  put(bag, "evt3_unindexed.bag", p.finish());
+  pltrack::test::BagWriter q;
+  q.connection(0, "/cd", "prophesee_event_msgs/EventArray");
+  q.message(0, 0, pltrack::test::event_array_msg(640, 480, {{1, 639, 479, 1}}, {1500}));
+  put(bag, "prophesee.bag", q.finish());
+
   // The detecting entry point gets every seed.
-  for (const auto& dir : {text, bin, evt2, evt3, aedat}) {
+  for (const auto& dir : {text, bin, evt2, evt3, aedat, bag}) {
     for (const auto& e : fs::directory_iterator(dir)) {
       fs::create_directories(out / "open");
       fs::copy_file(e.path(), out / "open" / (dir.filename().string() + "-" + e.path().filename().string()),

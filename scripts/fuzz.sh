@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of every event reader (clang, ASan + UBSan)
 # into build-fuzz/ and fuzzes each for SECONDS (default 60).
-#   scripts/fuzz.sh [SECONDS]     targets: text binary evt2 evt3 aedat4 open
+#   scripts/fuzz.sh [SECONDS]     targets: text binary evt2 evt3 aedat4 rosbag open
 # The corpus grows in build-fuzz/corpus/<target> (seeded from tiny
 # hand-made files, fuzz/make_seeds.cpp); crashing inputs land in
 # build-fuzz/crashes/. Exits non-zero if any target finds a crash.
@@ -17,7 +17,7 @@ B=build-fuzz
 mkdir -p "$B/obj" "$B/crashes" "$B/corpus"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 FLAGS="-std=c++20 -O1 -g -I. -Wall -Wextra $SAN"
-LIBS="-llz4 -lzstd"
+LIBS="-llz4 -lzstd -lbz2"
 
 # The io library, instrumented for coverage (compiled once, in parallel).
 objs=()
@@ -36,9 +36,11 @@ fi
 for o in "${objs[@]}"; do [ -f "$o" ] || { echo "fuzz: failed to build $o" >&2; exit 1; }; done
 
 declare -A FACTORY=([text]=open_text_reader [binary]=open_binary_reader [evt2]=open_evt2_reader
-                    [evt3]=open_evt3_reader [aedat4]=open_aedat4_reader [open]=open_events)
-declare -A DICT=([evt2]=fuzz/prophesee.dict [evt3]=fuzz/prophesee.dict [aedat4]=fuzz/aedat4.dict)
-TARGETS=(text binary evt2 evt3 aedat4 open)
+                    [evt3]=open_evt3_reader [aedat4]=open_aedat4_reader [rosbag]=open_rosbag_reader
+                    [open]=open_events)
+declare -A DICT=([evt2]=fuzz/prophesee.dict [evt3]=fuzz/prophesee.dict [aedat4]=fuzz/aedat4.dict
+                 [rosbag]=fuzz/rosbag.dict)
+TARGETS=(text binary evt2 evt3 aedat4 rosbag open)
 for t in "${TARGETS[@]}"; do
   if [ ! -x "$B/fuzz_$t" ] || [ -n "$(find fuzz io -newer "$B/fuzz_$t" -name '*.[ch]pp')" ]; then
     $CXX $FLAGS -fsanitize=fuzzer -DPLTRACK_FUZZ_READER="${FACTORY[$t]}" fuzz/fuzz_reader.cpp "${objs[@]}" $LIBS -o "$B/fuzz_$t"

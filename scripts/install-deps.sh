@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  liblz4-dev libzstd-dev nlohmann-json3-dev
+  liblz4-dev libzstd-dev libbz2-dev nlohmann-json3-dev
   clang-14 libclang-rt-14-dev
 )
 
