@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <regex>
 
 #include "tests/io/bag_writer.hpp"
@@ -97,6 +98,42 @@ TEST(Stdin, InfoReadsAPipe) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("\"events\": 219596, \"on\": 115532, \"sum_x\": 159113225, \"sum_y\": 85638051"), std::string::npos)
       << r.out;
+}
+
+// A bag through the CLI, from the file and from a pipe: info lists the
+// topics, --topic picks one, a bad --topic fails naming the bag's topics.
+TEST(Stdin, BagTopicsThroughTheCli) {
+  TempDir d;
+  BagWriter w("bz2");
+  w.connection(0, "/imu", "sensor_msgs/Imu");
+  w.connection(1, "/left/events", "dvs_msgs/EventArray");
+  w.connection(2, "/right/events", "prophesee_event_msgs/EventArray");
+  w.message(0, 0, "imu");
+  w.message(1, 0, event_array_msg(20, 10, {{1, 1, 1, 1}, {2, 2, 2, 0}}));
+  w.message(2, 0, event_array_msg(30, 20, {{3, 25, 15, 1}}));
+  w.message(1, 0, event_array_msg(20, 10, {{4, 3, 3, 1}}));
+  write_bytes(d.file("a.bag"), w.finish());
+  for (const std::string& in : {q(d.file("a.bag")), std::string("- < ") + q(d.file("a.bag"))}) {
+    SCOPED_TRACE(in);
+    ShellRun r = sh(d, "\"$P\" info " + in);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.out.find("\"format\": \"rosbag\", \"width\": 20, \"height\": 10, \"events\": 3, \"on\": 2"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"topic\": \"/left/events\", \"topics\": [{\"topic\": \"/imu\", \"type\": \"sensor_msgs/Imu\", "
+                         "\"messages\": 1, \"events\": false},{\"topic\": \"/left/events\", \"type\": \"dvs_msgs/EventArray\", "
+                         "\"messages\": 2, \"events\": true},{\"topic\": \"/right/events\""),
+              std::string::npos)
+        << r.out;
+    r = sh(d, "\"$P\" info --topic /right/events " + in);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.out.find("\"width\": 30, \"height\": 20, \"events\": 1, \"on\": 1, \"sum_x\": 25"), std::string::npos) << r.out;
+    r = sh(d, "\"$P\" track --topic /nope --tracks " + q(d.file("t.csv")) + " " + in);
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.err.find("no topic /nope in the bag; topics: /imu (sensor_msgs/Imu), /left/events"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(d.file("t.csv")));
+  }
 }
 
 // Bad input on a pipe: an error naming stdin and the byte, non-zero exit.
