@@ -26,8 +26,9 @@ const Command kCommands[] = {
     {"evaluate", "pltrack evaluate --tracks T.csv --truth G.csv [--summary OUT.json] [--max-angle-deg 3] "
                  "[--max-distance-px 3] [--along-margin-px 10] [--interval-us 20000] [--still-speed 5]",
      "tracking quality of tracks against ground truth, as one JSON object", cmd_evaluate},
-    {"convert", "pltrack convert IN OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--quiet]",
-     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
+    {"convert", "pltrack convert IN|- OUT.txt|OUT.bin [--sensor S] [--drop-invalid] [--topic NAME] [--quiet]",
+     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, ROS bag) to text or pltrack binary",
+     cmd_convert},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
 };
