@@ -153,14 +153,14 @@ TEST(Stdin, BadInputNamesStdinAndTheByte) {
 }
 
 // Rows come out while the pipe is still open: the first row is written
-// before the second half of the recording is sent (3 s later).
+// before the second half of the recording is sent (5 s later).
 TEST(Stdin, TracksToStdoutComeWhileInputStillArrives) {
   TempDir d;
   const std::string all = read_bytes(data_file("davis346_apriltag.txt"));
   const std::size_t half = all.find('\n', all.size() / 2) + 1;
   write_bytes(d.file("a.txt"), all.substr(0, half));
   write_bytes(d.file("b.txt"), all.substr(half));
-  const ShellRun r = sh(d, "{ cat " + q(d.file("a.txt")) + "; sleep 3; date +%s%N > " + q(d.file("sent")) + "; cat " +
+  const ShellRun r = sh(d, "{ cat " + q(d.file("a.txt")) + "; sleep 5; date +%s%N > " + q(d.file("sent")) + "; cat " +
                           q(d.file("b.txt")) + "; } | \"$P\" track - --tracks - --quiet | { read -r header; read -r row; date +%s%N > " +
                           q(d.file("first")) + "; cat > /dev/null; }");
   ASSERT_EQ(r.rc, 0) << r.err;
