@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace pltrack {
@@ -14,6 +15,39 @@ void append_track_csv(std::string& out, const TrackRow& r) {
                               static_cast<long long>(r.t), static_cast<long long>(r.id), state_name(r.state), r.x, r.y,
                               r.theta, r.length, r.vx, r.vy, static_cast<unsigned long long>(r.events));
   out.append(buf, static_cast<std::size_t>(n));
+}
+
+namespace {
+
+// Exact decimal seconds from integer microseconds: ",12.345678\n".
+void append_relative_seconds(std::string& out, Micros us) {
+  char buf[48];
+  const unsigned long long a = static_cast<unsigned long long>(us < 0 ? -us : us);
+  const int n = std::snprintf(buf, sizeof buf, ",%s%llu.%06llu\n", us < 0 ? "-" : "", a / 1000000, a % 1000000);
+  out.append(buf, static_cast<std::size_t>(n));
+}
+
+void append_binary_label(std::string& out, Label label, std::int64_t object) {
+  if (object < -1 || object > std::numeric_limits<std::int32_t>::max()) {
+    throw std::runtime_error("object " + std::to_string(object) + " does not fit the binary labels format (int32)");
+  }
+  const auto o = static_cast<std::uint32_t>(static_cast<std::int32_t>(object));
+  const char rec[5] = {static_cast<char>(label), static_cast<char>(o & 0xFF), static_cast<char>((o >> 8) & 0xFF),
+                       static_cast<char>((o >> 16) & 0xFF), static_cast<char>((o >> 24) & 0xFF)};
+  out.append(rec, sizeof rec);
+}
+
+}  // namespace
+
+void RunRecorder::set_relative_time(Micros origin) {
+  if (track_rows_ > 0) throw std::logic_error("set_relative_time after the first track row");
+  relative_time_ = true;
+  time_origin_ = origin;
+  if (tracks_ || live_) {
+    track_buf_ = kTrackCsvHeader;
+    track_buf_.pop_back();
+    track_buf_ += ",t_rel_s\n";
+  }
 }
 
 void LifetimeStats::observe(std::int64_t id, Micros t) {
@@ -48,16 +82,20 @@ LifetimeFigures LifetimeStats::figures() const {
 
 RunRecorder::RunRecorder(const std::string& tracks_path, const std::string& labels_path) {
   if (tracks_path == io::kStdinPath) {
-    live_ = true;
+    live_ = true;  // the header goes out with the first chunk's flush (set_relative_time may extend it)
     track_buf_ = kTrackCsvHeader;
-    flush_live();  // the reader behind the pipe sees the columns at once
   } else if (!tracks_path.empty()) {
     tracks_ = std::make_unique<io::AtomicOutputFile>(tracks_path);
     track_buf_ = kTrackCsvHeader;
   }
   if (!labels_path.empty()) {
     labels_ = std::make_unique<io::AtomicOutputFile>(labels_path);
-    label_buf_ = kLabelCsvHeader;
+    binary_labels_ = labels_path.size() >= 4 && labels_path.compare(labels_path.size() - 4, 4, ".bin") == 0;
+    if (binary_labels_) {
+      label_buf_.assign(kLabelBinaryMagic, sizeof kLabelBinaryMagic);
+    } else {
+      label_buf_ = kLabelCsvHeader;
+    }
   }
 }
 
@@ -70,6 +108,11 @@ void RunRecorder::flush_if_large(std::string& buf, io::AtomicOutputFile& f) {
 
 void RunRecorder::on_label(std::uint64_t index, Label label, std::int64_t object) {
   if (!labels_) return;
+  if (binary_labels_) {
+    append_binary_label(label_buf_, label, object);
+    flush_if_large(label_buf_, *labels_);
+    return;
+  }
   char buf[64];
   const int n = std::snprintf(buf, sizeof buf, "%llu,%s,%lld\n", static_cast<unsigned long long>(index),
                               label_name(label), static_cast<long long>(object));
@@ -83,12 +126,15 @@ void RunRecorder::on_track(const TrackRow& row) {
   if (live_) {
     if (row.t != last_row_t_) flush_live();  // a row of a new tick: the previous tick is done
     last_row_t_ = row.t;
-    append_track_csv(track_buf_, row);
+  } else if (!tracks_) {
     return;
   }
-  if (!tracks_) return;
   append_track_csv(track_buf_, row);
-  flush_if_large(track_buf_, *tracks_);
+  if (relative_time_) {
+    track_buf_.pop_back();  // the row's newline: the column goes before it
+    append_relative_seconds(track_buf_, row.t - time_origin_);
+  }
+  if (tracks_) flush_if_large(track_buf_, *tracks_);
 }
 
 void RunRecorder::flush_live() {

@@ -110,14 +110,18 @@ TrackFigures run_track(const TrackOptions& o) {
   EventBatch batch;
   const std::size_t read_size = read_chunk_for(o.batch);
   std::vector<double> delays;
+  std::uint64_t pushed = 0;
   while (reader->next_batch(batch, read_size)) {
     const auto arrived = std::chrono::steady_clock::now();
+    if (pushed == 0 && o.relative_time) recorder.set_relative_time(batch.t[0]);
     const std::uint64_t rows_before = recorder.track_rows();
     tracker.push(batch);
     recorder.flush_live();
     if (recorder.track_rows() != rows_before) {
       delays.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count());
     }
+    pushed += batch.size();
+    if (o.progress) o.progress(pushed);
   }
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,8 +7,11 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  liblz4-dev libzstd-dev libbz2-dev nlohmann-json3-dev
+  liblz4-dev libzstd-dev libbz2-dev nlohmann-json3-dev  # libbz2-dev: bz2 chunks of ROS bags
+  time  # /usr/bin/time: peak RSS in scripts/bench.sh
   clang-14 libclang-rt-14-dev
+  libpng-dev libgif-dev ffmpeg          # pltrack render: PNG, GIF, mp4
+  python3-matplotlib python3-numpy      # tools/plot.py (for /usr/bin/python3)
 )
 
 missing=()

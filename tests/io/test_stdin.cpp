@@ -4,7 +4,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 
 #include "tests/io/bag_writer.hpp"
 #include "tests/io/io_test_util.hpp"
@@ -33,10 +32,15 @@ ShellRun sh(const TempDir& d, const std::string& line) {
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
 // The summary without the members that differ between a file and a pipe:
-// the input's name and the timing (wall, rate, delays).
+// the input's name and the timing (wall, rate, delays). No std::regex:
+// GCC 12 warns inside it under ASan.
 std::string comparable(std::string s) {
   for (const char* key : {"input", "wall_s", "events_per_s", "delay_chunks", "delay_median_ms", "delay_p99_ms"}) {
-    s = std::regex_replace(s, std::regex(",? ?\"" + std::string(key) + "\": (\"[^\"]*\"|[0-9.e+-]+)"), "");
+    const auto at = s.find("\"" + std::string(key) + "\": ");
+    if (at == std::string::npos) continue;
+    auto end = s.find(", \"", at);
+    end = end == std::string::npos ? s.rfind('}') : end + 2;
+    s.erase(at, end - at);
   }
   return s;
 }
