@@ -36,7 +36,10 @@ std::string q(const std::string& s) { return "'" + s + "'"; }
 // GCC 12 warns inside it under ASan.
 std::string comparable(std::string s) {
   for (const char* key : {"input", "wall_s", "events_per_s", "delay_chunks", "delay_median_ms", "delay_p99_ms"}) {
-    const auto at = s.find("\"" + std::string(key) + "\": ");
+    std::string member = "\"";  // built piecewise: GCC 12 -Wrestrict false positive on "x" + string + "y"
+    member += key;
+    member += "\": ";
+    const auto at = s.find(member);
     if (at == std::string::npos) continue;
     auto end = s.find(", \"", at);
     end = end == std::string::npos ? s.rfind('}') : end + 2;
