@@ -12,11 +12,12 @@ namespace pltrack::cli {
 namespace {
 
 const Command kCommands[] = {
-    {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
-     "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
-    {"track", "pltrack track FILE [--sensor S] [--backend reference|tbb|opencl] [--batch N] [--threads N] [--device N] "
-              "[--kernels-dir DIR] [--no-hibernation] [--params F.json] "
-              "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
+    {"info", "pltrack info FILE|- [--sensor S] [--drop-invalid] [--topic NAME]",
+     "print one JSON object with the file's event figures (events, on, sums, times, size, format; a bag's topics)",
+     cmd_info},
+    {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend reference|tbb|opencl] [--batch N] [--threads N] "
+              "[--device N] [--kernels-dir DIR] [--no-hibernation] [--drop-invalid] [--params F.json] "
+              "[--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json]",
      "run the line tracker over an event file (--threads N: the tbb backend's threads, default every hardware "
      "thread)",
      cmd_track},
@@ -28,8 +29,10 @@ const Command kCommands[] = {
     {"evaluate", "pltrack evaluate --tracks T.csv --truth G.csv [--summary OUT.json] [--max-angle-deg 3] "
                  "[--max-distance-px 3] [--along-margin-px 10] [--interval-us 20000] [--still-speed 5]",
      "tracking quality of tracks against ground truth, as one JSON object", cmd_evaluate},
-    {"convert", "pltrack convert IN OUT.txt|OUT.bin|OUT.h5 [--sensor S] [--drop-invalid] [--quiet]",
-     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, HDF5) to text, pltrack binary or HDF5", cmd_convert},
+    {"convert", "pltrack convert IN|- OUT.txt|OUT.bin|OUT.h5 [--sensor S] [--drop-invalid] [--topic NAME] [--quiet]",
+     "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, HDF5, ROS bag) to text, pltrack binary "
+     "or HDF5",
+     cmd_convert},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
     {"render", "pltrack render FILE --out OUT.mp4|OUT.gif|OUT.png|FOLDER [--tracks T.csv] [--truth G.csv] [--fps 30] "
@@ -47,7 +50,9 @@ void print_help() {
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
       "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
-      "EVT 3.0, AEDAT 4.0, HDF5 (DSEC layout); the format is detected from the content. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
+      "EVT 3.0, AEDAT 4.0, HDF5 (DSEC layout), ROS bag 2.0 (--topic; default: the first event topic); the format\n"
+      "is detected from the content. FILE - reads standard input (a pipe); --tracks - writes the rows to standard\n"
+      "output tick by tick. Sensors: --sensor WxH or davis346, davis240, dvs128, vga, gen4.\n");
 }
 
 }  // namespace

@@ -1,9 +1,40 @@
 #include "io/info.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include "core/batching.hpp"
 #include "io/json.hpp"
+#include "io/rosbag_format.hpp"
 
 namespace pltrack::io {
+
+namespace {
+
+// A bag's topics (all: info has read the whole file) and the one read;
+// connections of one topic (several publishers) count as one.
+void add_topics(JsonObject& j, const std::vector<BagTopic>& connections) {
+  std::vector<BagTopic> topics;
+  for (const BagTopic& c : connections) {
+    auto same = std::find_if(topics.begin(), topics.end(), [&](const BagTopic& t) { return t.topic == c.topic; });
+    if (same == topics.end()) {
+      topics.push_back(c);
+    } else {
+      same->messages += c.messages;
+    }
+  }
+  std::string list = "[";
+  for (const BagTopic& t : topics) {
+    JsonObject o;
+    o.add("topic", t.topic).add("type", t.type).add("messages", t.messages).add("events", t.events);
+    if (list.size() > 1) list += ",";
+    list += o.str();
+    if (t.selected) j.add("topic", t.topic);
+  }
+  j.raw("topics", list + "]");
+}
+
+}  // namespace
 
 std::string info_json(const std::string& path, const ReaderOptions& options) {
   auto reader = open_events(path, options);
@@ -36,6 +67,7 @@ std::string info_json(const std::string& path, const ReaderOptions& options) {
       .add("dropped_outside", c.dropped_outside)
       .add("dropped_backwards", c.dropped_backwards)
       .add("dropped_incomplete", c.dropped_incomplete);
+  if (auto topics = bag_topics(*reader)) add_topics(j, *topics);
   return j.str();
 }
 

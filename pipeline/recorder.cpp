@@ -1,7 +1,9 @@
 #include "pipeline/recorder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -41,7 +43,7 @@ void RunRecorder::set_relative_time(Micros origin) {
   if (track_rows_ > 0) throw std::logic_error("set_relative_time after the first track row");
   relative_time_ = true;
   time_origin_ = origin;
-  if (tracks_) {
+  if (tracks_ || live_) {
     track_buf_ = kTrackCsvHeader;
     track_buf_.pop_back();
     track_buf_ += ",t_rel_s\n";
@@ -79,7 +81,10 @@ LifetimeFigures LifetimeStats::figures() const {
 }
 
 RunRecorder::RunRecorder(const std::string& tracks_path, const std::string& labels_path) {
-  if (!tracks_path.empty()) {
+  if (tracks_path == io::kStdinPath) {
+    live_ = true;  // the header goes out with the first chunk's flush (set_relative_time may extend it)
+    track_buf_ = kTrackCsvHeader;
+  } else if (!tracks_path.empty()) {
     tracks_ = std::make_unique<io::AtomicOutputFile>(tracks_path);
     track_buf_ = kTrackCsvHeader;
   }
@@ -118,16 +123,30 @@ void RunRecorder::on_label(std::uint64_t index, Label label, std::int64_t object
 void RunRecorder::on_track(const TrackRow& row) {
   lifetimes_.observe(row.id, row.t);
   ++track_rows_;
-  if (!tracks_) return;
+  if (live_) {
+    if (row.t != last_row_t_) flush_live();  // a row of a new tick: the previous tick is done
+    last_row_t_ = row.t;
+  } else if (!tracks_) {
+    return;
+  }
   append_track_csv(track_buf_, row);
   if (relative_time_) {
     track_buf_.pop_back();  // the row's newline: the column goes before it
     append_relative_seconds(track_buf_, row.t - time_origin_);
   }
-  flush_if_large(track_buf_, *tracks_);
+  if (tracks_) flush_if_large(track_buf_, *tracks_);
+}
+
+void RunRecorder::flush_live() {
+  if (!live_ || track_buf_.empty()) return;
+  if (std::fwrite(track_buf_.data(), 1, track_buf_.size(), stdout) != track_buf_.size() || std::fflush(stdout) != 0) {
+    throw std::runtime_error(std::string("standard output: write failed: ") + std::strerror(errno));
+  }
+  track_buf_.clear();
 }
 
 void RunRecorder::commit() {
+  flush_live();
   if (tracks_) {
     tracks_->write(track_buf_);
     track_buf_.clear();

@@ -1,6 +1,8 @@
 #include "pipeline/track_run.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <stdexcept>
 #include <variant>
 
@@ -81,6 +83,12 @@ std::string summary_json(const TrackOptions& o, std::string_view format, SensorS
   j.raw("params", params_to_json(o.params));
   // Timing last: everything before it is deterministic.
   j.add("wall_s", f.wall_s).add("events_per_s", f.events_per_s, 1);
+  // Live input only (files keep their summary bytes): the delay figures.
+  if (o.input == io::kStdinPath) {
+    j.add("delay_chunks", f.delay_chunks)
+        .add("delay_median_ms", f.delay_median_s * 1e3, 3)
+        .add("delay_p99_ms", f.delay_p99_s * 1e3, 3);
+  }
   return j.str();
 }
 
@@ -102,6 +110,16 @@ class Tee final : public TrackerObserver {
   TrackerObserver* second_;
 };
 
+// Median and 99th percentile (nearest rank) of the delays.
+void delay_figures(std::vector<double> d, TrackFigures& f) {
+  f.delay_chunks = d.size();
+  if (d.empty()) return;
+  std::sort(d.begin(), d.end());
+  const std::size_t h = d.size() / 2;
+  f.delay_median_s = d.size() % 2 ? d[h] : (d[h - 1] + d[h]) / 2.0;
+  f.delay_p99_s = d[(d.size() * 99 + 99) / 100 - 1];
+}
+
 }  // namespace
 
 struct TrackRun::State {
@@ -121,9 +139,19 @@ struct TrackRun::State {
   // Before the tracker sees a batch: the time origin of --relative-time
   // (rows of that batch already use it) and the progress line.
   void before_push(const EventBatch& b) {
+    arrived = std::chrono::steady_clock::now();
+    rows_before = recorder.track_rows();
     if (pushed == 0 && !b.empty() && options.relative_time) recorder.set_relative_time(b.t[0]);
     pushed += b.size();
     if (options.progress) options.progress(pushed);
+  }
+  // After it: live outputs (--tracks -) get the rows of the chunk now, and
+  // the time from the chunk's arrival to its rows is one delay sample.
+  void after_push() {
+    recorder.flush_live();
+    if (recorder.track_rows() != rows_before) {
+      delays.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count());
+    }
   }
 
   TrackOptions options;
@@ -134,6 +162,9 @@ struct TrackRun::State {
   Tracker tracker;
   std::uint64_t pushed = 0;
   std::chrono::steady_clock::time_point start;
+  std::chrono::steady_clock::time_point arrived;  // of the chunk being tracked
+  std::uint64_t rows_before = 0;
+  std::vector<double> delays;  // s, per chunk that produced rows
 };
 
 TrackRun::TrackRun(const TrackOptions& o, SensorSize sensor, TrackerObserver* also) {
@@ -148,13 +179,16 @@ TrackRun::~TrackRun() = default;
 void TrackRun::push(const EventBatch& events) {
   s_->before_push(events);
   s_->tracker.push(events);
+  s_->after_push();
 }
 
 void TrackRun::feed(io::EventReader& reader, std::size_t read_size) {
 #ifdef PLTRACK_HAVE_TBB
   // The tbb backend overlaps decoding and filtering with tracking.
   if (auto* tbb_backend = dynamic_cast<TbbBackend*>(s_->driven)) {
-    feed_pipelined(reader, s_->tracker, *tbb_backend, read_size, [&](const EventBatch& b) { s_->before_push(b); });
+    feed_pipelined(
+        reader, s_->tracker, *tbb_backend, read_size, [&](const EventBatch& b) { s_->before_push(b); },
+        [&] { s_->after_push(); });
     return;
   }
 #endif
@@ -178,6 +212,7 @@ TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& cou
   f.wall_s = wall;
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = s_->recorder.track_rows();
+  delay_figures(std::move(s_->delays), f);
   f.summary_json = summary_json(s_->options, format, s_->sensor, counts, tracker, s_->recorder, f);
   f.backend_figures = tracker.backend().figures();
   s_->recorder.commit();

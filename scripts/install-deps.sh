@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  liblz4-dev libzstd-dev nlohmann-json3-dev
+  liblz4-dev libzstd-dev libbz2-dev nlohmann-json3-dev  # libbz2-dev: bz2 chunks of ROS bags
   time  # /usr/bin/time: peak RSS in scripts/bench.sh
   libhdf5-dev                           # HDF5 (DSEC layout) reader and writer
   python3-dev python3-numpy pybind11-dev python3-h5py   # the Python module and its tests

@@ -29,7 +29,8 @@ void stage_ends() {
 }  // namespace
 
 void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size,
-                    const std::function<void(const EventBatch&)>& before_push) {
+                    const std::function<void(const EventBatch&)>& before_push,
+                    const std::function<void()>& after_push) {
   // At most kSlots batches are alive at once, so slot k % kSlots is free
   // again by the time batch k is read.
   std::vector<Slot> slots(kSlots);
@@ -57,6 +58,7 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
       if (before_push) before_push(s->events);
       backend.use_verdicts(&s->pass);
       tracker.push(s->events);
+      if (after_push) after_push();
     }
     stage_ends();
   };

@@ -14,9 +14,11 @@
 
 namespace pltrack {
 
-// `backend` must be the backend `tracker` drives. `before_push`, if set, sees
-// every batch just before the tracker does (in stream order, one at a time).
+// `backend` must be the backend `tracker` drives. `before_push` and
+// `after_push`, if set, run just before and after the tracker takes each
+// batch (in stream order, one at a time).
 void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size,
-                    const std::function<void(const EventBatch&)>& before_push = {});
+                    const std::function<void(const EventBatch&)>& before_push = {},
+                    const std::function<void()>& after_push = {});
 
 }  // namespace pltrack
