@@ -20,6 +20,15 @@ option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# On aarch64 -ffp-contract=off is not enough: Eigen's NEON packets call the
+# fused intrinsics (vfmaq_f64) whenever __ARM_FEATURE_FMA is defined, which it
+# always is there. Without it Eigen takes vmlaq_f64 (a multiply, then an add),
+# the same roundings as the SSE2 packets on x86-64, so both architectures give
+# the same bytes (docs/tx2.md; scripts/test-aarch64.sh checks that the aarch64
+# pltrack has no fused multiply-add instruction left).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  add_compile_options(-U__ARM_FEATURE_FMA)
+endif()
 if(PLTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
