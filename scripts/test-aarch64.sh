@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The aarch64 build and the cross-architecture identity test (docs/tx2.md):
+#   1. cross-builds everything into build-aarch64/ (scripts/build-aarch64.sh);
+#   2. checks that the aarch64 pltrack holds no fused multiply-add instruction
+#      (FMA rounds differently from the x86-64 multiply-then-add);
+#   3. runs the aarch64 test suite under qemu-aarch64-static; its
+#      test_regression must produce the very digests pinned from the x86-64
+#      build (tests/regression/digests.txt): every shared recording and five
+#      simulated streams, tracks, labels and summary;
+#   4. compares byte for byte what the x86-64 build/pltrack and the aarch64
+#      pltrack write for every simulator scenario (another seed than the
+#      digests): events, ground truth and simulation summary; then tracks,
+#      labels and evaluation of the same x86-simulated events.
+# PLTRACK_AARCH64_TESTS: a ctest -R regex for step 3 (default: every test);
+# PLTRACK_AARCH64_COMPARE_S: simulated seconds per scenario in step 4 (default 2).
+# Needs build/pltrack (x86-64; scripts/build.sh builds it if missing).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+
+scripts/build-aarch64.sh -DPLTRACK_WERROR=ON
+[ -x build/pltrack ] || scripts/build.sh
+a64=build-aarch64
+
+echo "test-aarch64: fused multiply-add instructions in $a64/pltrack"
+fused=$(aarch64-linux-gnu-objdump -d "$a64/pltrack" | grep -cE $'\t(fmadd|fmsub|fnmadd|fnmsub|fmla|fmls)\t' || true)
+if [ "$fused" != 0 ]; then
+  echo "test-aarch64: FAIL: $fused fused multiply-add instructions in the aarch64 pltrack:" >&2
+  aarch64-linux-gnu-objdump -dC "$a64/pltrack" | grep -E $'^[0-9a-f]+ <|\t(fmadd|fmsub|fnmadd|fnmsub|fmla|fmls)\t' |
+    grep -B1 -E $'\t(fm|fnm)' | head -20 >&2
+  exit 1
+fi
+echo "test-aarch64: none"
+
+echo "test-aarch64: the aarch64 test suite under qemu"
+ctest_args=(--output-on-failure -j "$(nproc)")
+[ -z "${PLTRACK_AARCH64_TESTS:-}" ] || ctest_args+=(-R "$PLTRACK_AARCH64_TESTS")
+(cd "$a64" && ctest "${ctest_args[@]}")
+
+echo "test-aarch64: x86-64 and aarch64 outputs, byte for byte"
+secs="${PLTRACK_AARCH64_COMPARE_S:-2}"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+x86() { "$root/build/pltrack" "$@"; }
+arm() { "$root/scripts/run-aarch64.sh" "$@"; }
+root=$PWD
+scenarios=$(build/pltrack simulate --list | sed -n 's/^\([a-z0-9-]*\): .*/\1/p')
+[ -n "$scenarios" ] || { echo "test-aarch64: FAIL: no scenarios listed" >&2; exit 1; }
+failed=0
+same() {  # same WHAT FILE_X86 FILE_ARM
+  if cmp -s "$2" "$3"; then
+    echo "  same   $1 ($(wc -c <"$2") bytes)"
+  else
+    echo "  DIFFER $1: $(cmp "$2" "$3" 2>&1 | head -1)"
+    failed=1
+  fi
+}
+for s in $scenarios; do
+  echo " $s, seed 7, $secs s:"
+  for arch in x86 arm; do
+    d="$tmp/$s-$arch"
+    mkdir -p "$d"
+    # Relative names: the summary records them.
+    (cd "$d" && $arch simulate "$s" --seed 7 --duration "$secs" --out events.bin --truth truth.csv --summary sim.json >/dev/null)
+  done
+  for f in events.bin truth.csv sim.json; do same "$f" "$tmp/$s-x86/$f" "$tmp/$s-arm/$f"; done
+  ev="$tmp/$s-x86/events.bin"
+  for arch in x86 arm; do
+    d="$tmp/$s-$arch"
+    $arch track "$ev" --backend reference --tracks "$d/tracks.csv" --labels "$d/labels.csv" >/dev/null
+    $arch evaluate --tracks "$d/tracks.csv" --truth "$tmp/$s-x86/truth.csv" --summary "$d/eval.json" >/dev/null
+  done
+  for f in tracks.csv labels.csv eval.json; do same "$f" "$tmp/$s-x86/$f" "$tmp/$s-arm/$f"; done
+done
+if [ "$failed" != 0 ]; then
+  echo "test-aarch64: FAIL: the x86-64 and aarch64 builds wrote different bytes" >&2
+  exit 1
+fi
+echo "test-aarch64: passed in $(( $(date +%s) - start )) s"
