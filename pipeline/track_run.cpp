@@ -2,33 +2,41 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <variant>
 
+#include "core/batching.hpp"
 #include "io/file.hpp"
-#include "io/json_writer.hpp"
+#include "io/json.hpp"
+#include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
-#include "reference/reference_backend.hpp"
 #include "tracker/tracker.hpp"
-#ifdef PLTRACK_HAVE_OPENCL
-#include "host/opencl_backend.hpp"
-#endif
 
 namespace pltrack {
 
-std::unique_ptr<Backend> make_backend(const std::string& name, SensorSize sensor, const Params& params,
-                                      const TrackOptions& options) {
-  if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
-#ifdef PLTRACK_HAVE_OPENCL
-  if (name == "opencl") {
-    opencl::RuntimeOptions ro;
-    ro.device = options.device;
-    ro.kernels_dir = options.kernels_dir;
-    return std::make_unique<opencl::OpenClBackend>(opencl::make_runtime(ro), sensor, params);
+namespace {
+
+// The figures' members, formatted as every other summary member.
+void add_figures(io::JsonObject& j, const std::vector<BackendFigure>& figures) {
+  for (const BackendFigure& f : figures) {
+    std::visit([&](const auto& v) { j.add(f.name, v); }, f.value);
   }
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference, opencl)");
-#else
-  (void)options;
-  throw std::invalid_argument("unknown backend \"" + name + "\" (available: reference; built without OpenCL)");
-#endif
+}
+
+}  // namespace
+
+std::string figures_text(const std::vector<BackendFigure>& figures) {
+  std::string out;
+  for (const BackendFigure& f : figures) {
+    if (!out.empty()) out += ", ";
+    out += f.name + "=";
+    // Strings as they are, numbers formatted as in the summary.
+    if (const auto* text = std::get_if<std::string>(&f.value)) {
+      out += *text;
+    } else {
+      out += std::visit([](const auto& v) { return io::json_value(v); }, f.value);
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -64,7 +72,7 @@ std::string summary_json(const TrackOptions& o, const io::EventReader& reader, c
       .add("track_rows", f.track_rows)
       .add("ticks", c.ticks)
       .add("check_ticks", c.check_ticks);
-  j.members(tracker.backend().summary_members());
+  add_figures(j, tracker.backend().figures());
   j.raw("params", params_to_json(o.params));
   // Timing last: everything before it is deterministic.
   j.add("wall_s", f.wall_s).add("events_per_s", f.events_per_s, 1);
@@ -78,12 +86,12 @@ TrackFigures run_track(const TrackOptions& o) {
   auto reader = io::open_events(o.input, o.reader);
   const SensorSize sensor = reader->sensor();
   RunRecorder recorder(o.tracks_path, o.labels_path);
-  Tracker tracker(sensor, o.params, make_backend(o.backend, sensor, o.params, o), &recorder, o.batch);
+  Tracker tracker(sensor, o.params, BackendFactory(o.backend_options).make(o.backend, sensor, o.params), &recorder, o.batch);
 
   // Wall time is measured around the algorithm, never used inside it.
   const auto start = std::chrono::steady_clock::now();
   EventBatch batch;
-  const std::size_t read_size = std::max<std::size_t>(o.batch, 1 << 16);
+  const std::size_t read_size = read_chunk_for(o.batch);
   while (reader->next_batch(batch, read_size)) tracker.push(batch);
   tracker.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -100,7 +108,7 @@ TrackFigures run_track(const TrackOptions& o) {
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = recorder.track_rows();
   f.summary_json = summary_json(o, *reader, tracker, recorder, f);
-  f.backend_members = tracker.backend().summary_members();
+  f.backend_figures = tracker.backend().figures();
   recorder.commit();
   if (!o.summary_path.empty()) io::write_file_atomic(o.summary_path, f.summary_json + "\n");
   return f;
