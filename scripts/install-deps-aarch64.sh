@@ -15,7 +15,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   g++-aarch64-linux-gnu qemu-user-static
-  libeigen3-dev opencl-headers opencl-clhpp-headers
+  libeigen3-dev nlohmann-json3-dev opencl-headers opencl-clhpp-headers
   libtbb-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64 libbenchmark-dev:arm64
   ocl-icd-opencl-dev:arm64 liblz4-dev:arm64 libzstd-dev:arm64
 )
