@@ -30,12 +30,13 @@ if [ "$fused" != 0 ]; then
     grep -B1 -E $'\t(fm|fnm)' | head -20 >&2
   exit 1
 fi
-echo "test-aarch64: none"
+echo "test-aarch64: none ($(( $(date +%s) - start )) s so far)"
 
 echo "test-aarch64: the aarch64 test suite under qemu"
 ctest_args=(--output-on-failure -j "$(nproc)")
 [ -z "${PLTRACK_AARCH64_TESTS:-}" ] || ctest_args+=(-R "$PLTRACK_AARCH64_TESTS")
 (cd "$a64" && ctest "${ctest_args[@]}")
+echo "test-aarch64: suite passed ($(( $(date +%s) - start )) s so far)"
 
 echo "test-aarch64: x86-64 and aarch64 outputs, byte for byte"
 secs="${PLTRACK_AARCH64_COMPARE_S:-2}"
@@ -46,6 +47,11 @@ arm() { "$root/scripts/run-aarch64.sh" "$@"; }
 root=$PWD
 scenarios=$(build/pltrack simulate --list | sed -n 's/^\([a-z0-9-]*\): .*/\1/p')
 [ -n "$scenarios" ] || { echo "test-aarch64: FAIL: no scenarios listed" >&2; exit 1; }
+quiet() {  # quiet LOG COMMAND...: the command's output goes to LOG, shown when it fails
+  local log=$1
+  shift
+  "$@" >>"$log" 2>&1 || { cat "$log" >&2; echo "test-aarch64: FAIL: $*" >&2; exit 1; }
+}
 failed=0
 same() {  # same WHAT FILE_X86 FILE_ARM
   if cmp -s "$2" "$3"; then
@@ -61,14 +67,14 @@ for s in $scenarios; do
     d="$tmp/$s-$arch"
     mkdir -p "$d"
     # Relative names: the summary records them.
-    (cd "$d" && $arch simulate "$s" --seed 7 --duration "$secs" --out events.bin --truth truth.csv --summary sim.json >/dev/null)
+    (cd "$d" && quiet "$d/log" $arch simulate "$s" --seed 7 --duration "$secs" --out events.bin --truth truth.csv --summary sim.json)
   done
   for f in events.bin truth.csv sim.json; do same "$f" "$tmp/$s-x86/$f" "$tmp/$s-arm/$f"; done
   ev="$tmp/$s-x86/events.bin"
   for arch in x86 arm; do
     d="$tmp/$s-$arch"
-    $arch track "$ev" --backend reference --tracks "$d/tracks.csv" --labels "$d/labels.csv" >/dev/null
-    $arch evaluate --tracks "$d/tracks.csv" --truth "$tmp/$s-x86/truth.csv" --summary "$d/eval.json" >/dev/null
+    quiet "$d/log" $arch track "$ev" --backend reference --tracks "$d/tracks.csv" --labels "$d/labels.csv"
+    quiet "$d/log" $arch evaluate --tracks "$d/tracks.csv" --truth "$tmp/$s-x86/truth.csv" --summary "$d/eval.json"
   done
   for f in tracks.csv labels.csv eval.json; do same "$f" "$tmp/$s-x86/$f" "$tmp/$s-arm/$f"; done
 done
