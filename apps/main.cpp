@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "apps/help.hpp"
 #include "io/input_error.hpp"
 
 namespace pltrack::cli {
@@ -29,12 +30,18 @@ const Command kCommands[] = {
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0) to text or pltrack binary", cmd_convert},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
+    {"render", "pltrack render FILE --out OUT.mp4|OUT.gif|OUT.png|FOLDER [--tracks T.csv] [--truth G.csv] [--fps 30] "
+               "[--window 20 (ms)] [--from S] [--to S] [--at S] [--scale 2] [--hold 20 (ms)] [--sensor S] "
+               "[--drop-invalid] [--quiet]",
+     "draw events with tracked lines (active red, hibernated yellow, initializing grey) as video, GIF or PNGs", cmd_render},
+    {"plot", "pltrack plot TRACKS.csv|QUALITY.json|BENCH --out PLOT.png [--kind tracks|evaluate|bench] [--column C]",
+     "charts: lifetimes by state and their histogram, coverage per true line, benchmark bars (tools/plot.py)", cmd_plot},
 };
 
 void print_help() {
   std::printf(
       "pltrack: tracks straight lines (power lines) in event-camera streams.\n\n"
-      "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details)\n\ncommands:\n");
+      "usage: pltrack COMMAND [options]   (pltrack COMMAND --help for details; pltrack --version)\n\ncommands:\n");
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf(
       "\nEvent files: text \"t x y p\" (t in seconds), pltrack binary (.bin), Prophesee RAW EVT 2.0 /\n"
@@ -50,6 +57,10 @@ int main(int argc, char** argv) {
     print_help();
     return argc < 2 ? 2 : 0;
   }
+  if (std::string(argv[1]) == "--version" || std::string(argv[1]) == "version") {
+    std::printf("%.*s\n", static_cast<int>(version_line().size()), version_line().data());
+    return 0;
+  }
   const std::string name = argv[1];
   for (const auto& c : kCommands) {
     if (name != c.name) continue;
@@ -57,6 +68,9 @@ int main(int argc, char** argv) {
     for (const auto& a : rest) {
       if (a == "--help" || a == "-h") {
         std::printf("usage: %s\n\n%s\n", c.usage, c.summary);
+        if (const auto o = command_options(c.name); !o.empty()) {
+          std::printf("\noptions:\n%.*s", static_cast<int>(o.size()), o.data());
+        }
         return 0;
       }
     }

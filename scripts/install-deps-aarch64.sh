@@ -18,6 +18,7 @@ PACKAGES=(
   libeigen3-dev nlohmann-json3-dev opencl-headers opencl-clhpp-headers
   libtbb-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64 libbenchmark-dev:arm64
   ocl-icd-opencl-dev:arm64 liblz4-dev:arm64 libzstd-dev:arm64
+  libpng-dev:arm64 libgif-dev:arm64     # pltrack render (PNG, GIF); mp4 through the host ffmpeg
 )
 
 SUDO=""
