@@ -3,10 +3,13 @@
 # suite, in stages, each under a header:
 #   1. install the packages, build (Release, warnings are errors)
 #   2. ctest
-#   3. the same suite under ASan + UBSan          (skipped with PLTRACK_QUICK=1)
-#   4. the tbb backend's threaded tests under ThreadSanitizer (skipped with
+#   3. aarch64: the cross build, its suite under qemu and the
+#      cross-architecture identity test (scripts/test-aarch64.sh; x86-64
+#      hosts only; skipped with PLTRACK_QUICK=1 or PLTRACK_AARCH64=0)
+#   4. the same suite under ASan + UBSan          (skipped with PLTRACK_QUICK=1)
+#   5. the tbb backend's threaded tests under ThreadSanitizer (skipped with
 #      PLTRACK_QUICK=1 or without oneTBB)
-#   5. a short fuzzing run of every event reader  (skipped with PLTRACK_QUICK=1;
+#   6. a short fuzzing run of every event reader  (skipped with PLTRACK_QUICK=1;
 #      PLTRACK_FUZZ_SECONDS sets the time per target, default 30)
 # Every stage runs even when an earlier test stage failed; the last line
 # counts the tests of all stages ("total: N passed, N failed") and the exit
@@ -66,8 +69,15 @@ fi
 run_stage ctest bash -c 'cd build && ctest --output-on-failure -j "$(nproc)"'
 
 if [ "${PLTRACK_QUICK:-0}" = 1 ]; then
-  header "PLTRACK_QUICK=1: sanitizer suites and fuzzing skipped"
+  header "PLTRACK_QUICK=1: aarch64 stage, sanitizer suites and fuzzing skipped"
 else
+  if [ "${PLTRACK_AARCH64:-1}" = 0 ]; then
+    header "PLTRACK_AARCH64=0: aarch64 stage skipped"
+  elif [ "$(uname -m)" != x86_64 ]; then
+    header "aarch64 stage skipped: it cross-builds from an x86-64 host"
+  else
+    run_stage aarch64 scripts/test-aarch64.sh
+  fi
   run_stage sanitize scripts/sanitize.sh
   run_stage tsan scripts/tsan.sh
   run_stage fuzz scripts/fuzz.sh "${PLTRACK_FUZZ_SECONDS:-30}"
