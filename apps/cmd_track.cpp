@@ -11,7 +11,13 @@
 namespace pltrack::cli {
 
 Params take_params(Args& args) {
+  // The preset first, then the file, then --set: each refines the one before.
   Params p;
+  try {
+    p = preset_params(args.value("--preset").value_or(kDefaultPreset));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   if (auto file = args.value("--params")) {
     std::ifstream in(*file);
     if (!in) throw UsageError("cannot read --params file " + *file);

@@ -14,10 +14,10 @@ const Command kCommands[] = {
     {"info", "pltrack info FILE [--sensor S] [--drop-invalid]",
      "print one JSON object with the file's event figures (events, on, sums, times, size, format)", cmd_info},
     {"track", "pltrack track FILE [--sensor S] [--backend reference|opencl] [--batch N] [--device N] "
-              "[--kernels-dir DIR] [--no-hibernation] [--params F.json] "
+              "[--kernels-dir DIR] [--preset paper|robust] [--no-hibernation] [--params F.json] "
               "[--set name=value]... [--tracks OUT.csv] [--labels OUT.csv] [--summary OUT.json]",
      "run the line tracker over an event file", cmd_track},
-    {"params", "pltrack params [--params F.json] [--set name=value]...",
+    {"params", "pltrack params [--preset paper|robust] [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
     {"simulate", "pltrack simulate SCENARIO [--seed N] [--duration S] [--sensor WxH] [--set name=value]... "
                  "--out EVENTS.bin [--truth TRUTH.csv] [--summary OUT.json] | pltrack simulate --list",

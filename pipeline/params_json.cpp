@@ -18,7 +18,9 @@ void apply_params_json(Params& p, std::string_view json, const std::string& sour
 
 std::string params_to_json(const Params& p) {
   io::JsonObject j;
-  for (const ParamInfo& i : list_params(p)) j.raw(i.name, i.value);
+  for (const ParamInfo& i : list_params(p)) {
+    if (!i.spec_default) j.raw(i.name, i.value);
+  }
   return j.str();
 }
 

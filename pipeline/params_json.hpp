@@ -15,7 +15,9 @@ namespace pltrack {
 void apply_params_json(Params& p, std::string_view json, const std::string& source);
 
 // All parameters as one JSON object, in table order (summaries; reads back
-// with apply_params_json to the same values).
+// with apply_params_json onto the spec's values, Params{} or preset
+// "paper", to the same values). Extension parameters at the spec's value are
+// left out: a spec run's summary is what it was before they existed.
 std::string params_to_json(const Params& p);
 
 }  // namespace pltrack

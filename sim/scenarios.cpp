@@ -139,6 +139,30 @@ void apply_moves(Scenario& s, const PlannedMoves& moves, Vec2 axis) {
   s.scene.motion.roll = moves.roll;
 }
 
+// A triangle wave for `curve`: from 0 at t = 0 at `speed` (per s) towards
+// +amplitude, reversing at each extreme (amplitude varied by +-jitter per
+// swing) within 2 * turn_s: linear between the turns, a Hermite bump (the
+// two keys around each extreme carry opposite slopes) through them. Ends
+// after `duration` s.
+Curve triangle_wave(double amplitude, double speed, double turn_s, double jitter, double duration, Rng& rng) {
+  require(amplitude > 0 && speed > 0 && turn_s > 0 && jitter >= 0 && jitter < 1,
+          "amplitude > 0, speed > 0, turn >= 0, turn > 0, 0 <= jitter < 1");
+  require(speed * turn_s < amplitude * (1 - jitter), "the turn shorter than a swing (speed * turn < amplitude)");
+  Curve c;
+  c.add(0, 0, speed);
+  double sign = 1, t = 0, prev = 0;  // prev: |value| of the previous extreme (0: the start)
+  while (t <= duration) {
+    const double a = amplitude * rng.uniform(1 - jitter, 1 + jitter);
+    t += (prev + a) / speed;  // a linear swing from -prev to +a (signs alternate)
+    const double edge = sign * (a - speed * turn_s);
+    c.add(t - turn_s, edge, sign * speed);
+    c.add(t + turn_s, edge, -sign * speed);
+    prev = a;
+    sign = -sign;
+  }
+  return c;
+}
+
 // ---- powerline-flight
 void declare_powerline(SimParams& p) {
   declare_lines(p, 3, 55, 20, 1.5, 2.0, 0.5);
@@ -286,6 +310,53 @@ void build_dense(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   s.scene.motion.roll = roll > 0 ? plan_wander(d, roll, roll * speed / range, rng) : Curve(0.0);
 }
 
+// ---- reversal
+void declare_reversal(SimParams& p) {
+  declare_lines(p, 3, 60, 20, 1.5, 2.0, 0.5);
+  p.declare("parallax_spread", 0.35, "parallax difference between neighbouring lines: the lines move at different speeds");
+  p.declare("speed_px_s", 180, "image speed across the lines at parallax 1 (the outer lines: 117 and 243 px/s), px/s");
+  p.declare("range_px", 35, "excursion from the centre at parallax 1, px");
+  p.declare("turn_ms", 10, "half the duration of each reversal, ms (sharp: the speed flips within 2 * turn_ms)");
+  p.declare("amplitude_jitter", 0.15, "relative random variation of each swing's amplitude");
+}
+void build_reversal(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  const Curve wave = triangle_wave(p.get("range_px"), p.get("speed_px_s"), p.get("turn_ms") * 1e-3,
+                                   p.get("amplitude_jitter"), p.get("duration_s"), rng);
+  s.scene.motion.tx = Curve();
+  s.scene.motion.ty = Curve();
+  for (const auto& k : wave.keys()) {
+    s.scene.motion.tx.add(k.t, axis.x * k.value, axis.x * k.slope);
+    s.scene.motion.ty.add(k.t, axis.y * k.value, axis.y * k.slope);
+  }
+}
+
+// ---- fast-turn
+void declare_fast_turn(SimParams& p) {
+  declare_lines(p, 3, 60, 20, 1.5, 2.0, 0.5);
+  p.declare("turn_deg_s", 60, "camera roll rate, deg/s (the outer lines move at about 63 px/s)");
+  p.declare("roll_deg", 12, "roll excursion from the rest pose, deg; the roll reverses sharply at each extreme");
+  p.declare("turn_ms", 10, "half the duration of each roll reversal, ms");
+  p.declare("amplitude_jitter", 0.15, "relative random variation of each roll swing's amplitude");
+  p.declare("sway_px", 20, "sinusoidal translation across the lines on top of the roll, amplitude px");
+  p.declare("sway_hz", 1, "frequency of that sway, Hz");
+}
+void build_fast_turn(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  s.scene.motion.roll = triangle_wave(p.get("roll_deg") * kDeg, p.get("turn_deg_s") * kDeg, p.get("turn_ms") * 1e-3,
+                                      p.get("amplitude_jitter"), p.get("duration_s"), rng);
+  const double amp = p.get("sway_px"), f = p.get("sway_hz");
+  require(amp >= 0 && f > 0, "sway_px >= 0, sway_hz > 0");
+  s.scene.motion.tx = Curve();
+  s.scene.motion.ty = Curve();
+  const double w = 2 * M_PI * f;
+  for (double ts = 0; ts <= p.get("duration_s") + 0.1; ts += 0.02) {
+    const double v = amp * std::sin(w * ts), dv = amp * w * std::cos(w * ts);
+    s.scene.motion.tx.add(ts, axis.x * v, axis.x * dv);
+    s.scene.motion.ty.add(ts, axis.y * v, axis.y * dv);
+  }
+}
+
 // A scenario: its own parameters (after the common ones) and what it adds to
 // the common scene: lines, and the camera-motion curves it drives (the
 // others stay still). `build` draws from the scene random stream in a fixed
@@ -308,6 +379,10 @@ const std::vector<Entry>& entries() {
        declare_texture, build_texture},
       {{"dense-64", "64 line segments (80-160 px), random angles, wandering camera: throughput and scaling"}, 5,
        declare_dense, build_dense},
+      {{"reversal", "3 lines moving back and forth at 117-243 px/s with sharp reversals (20 ms): the motion model's worst case"},
+       20, declare_reversal, build_reversal},
+      {{"fast-turn", "3 lines under a camera roll that reverses sharply (60 deg/s) plus a 1 Hz sway"}, 20,
+       declare_fast_turn, build_fast_turn},
   };
   return e;
 }

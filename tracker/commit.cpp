@@ -28,6 +28,7 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   cos_cluster_merge_ = std::cos(params.cluster_merge_angle_deg * deg);
   merge_rule_ = {std::cos(params.line_merge_angle_deg * deg), params.line_merge_distance_px, params.line_merge_gap_px};
   trim_max_empty_ = static_cast<int>(std::floor(params.trim_gap_px / params.bin_px));
+  cos_handover_ = std::cos(params.handover_angle_deg * deg);
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 
@@ -118,6 +119,24 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
       c.events = EventSet();
       ++counts_.promotions_merged;
       return;
+    }
+    if (params_.birth_join_distance_px > 0) {
+      // A duplicate in the making: after a reversal the old line's model
+      // overshoots the edge, and the edge's events start a second line
+      // beside it. Joining gives the old line the edge's events back, so
+      // its next fit follows the edge and it keeps its ID.
+      const MergeRule band{merge_rule_.cos_angle, params_.birth_join_distance_px, merge_rule_.max_gap};
+      for (Line& a : lines_) {
+        if (a.fit.degenerate || a.state == LineState::Initializing) continue;
+        const LineShape sa = line_shape(a, t);
+        if (!lines_aligned(sa, b, band) || !lines_overlap(sa, b)) continue;
+        a.events.merge_from(c.events);
+        a.last_event_t = t;
+        a.dirty = true;
+        c.events = EventSet();
+        ++counts_.promotions_merged;
+        return;
+      }
     }
   }
   fresh.key = next_line_key_++;

@@ -14,6 +14,7 @@ struct Entry {
   const char* name;
   Member member;
   const char* help;
+  bool extension = false;  // not in the spec: Params{} holds the spec's behaviour
 };
 
 const std::vector<Entry>& entries() {
@@ -58,6 +59,12 @@ const std::vector<Entry>& entries() {
       {"check_interval_us", &Params::check_interval_us, "periodic check grid (a multiple of the refit interval)"},
       {"flush_final_check", &Params::flush_final_check, "run one more check tick after the last event"},
       {"output_initializing", &Params::output_initializing, "also write INITIALIZING lines to the tracks (id -1)"},
+      {"id_handover", &Params::id_handover, "extension: a new ACTIVE line inherits the ID of a lost line it continues", true},
+      {"handover_angle_deg", &Params::handover_angle_deg, "... directions within this angle", true},
+      {"handover_distance_px", &Params::handover_distance_px, "... position (predicted back to the lost line's last event) within this of its line", true},
+      {"handover_age_us", &Params::handover_age_us, "... a deleted line's ID stays available this long", true},
+      {"handover_stale_us", &Params::handover_stale_us, "... a live line gives its ID once without events this long", true},
+      {"birth_join_distance_px", &Params::birth_join_distance_px, "extension: a promotion this close to an aligned, overlapping line joins it (0: off)", true},
   };
   return table;
 }
@@ -130,8 +137,30 @@ void set_param(Params& p, std::string_view name, std::string_view value) {
 
 std::vector<ParamInfo> list_params(const Params& p) {
   std::vector<ParamInfo> out;
-  for (const auto& e : entries()) out.push_back({e.name, value_text(p, e.member), e.help});
+  static const Params spec;
+  for (const auto& e : entries()) {
+    std::string v = value_text(p, e.member);
+    const bool at_spec = e.extension && v == value_text(spec, e.member);
+    out.push_back({e.name, std::move(v), e.help, at_spec});
+  }
   return out;
+}
+
+const std::vector<std::string>& preset_names() {
+  static const std::vector<std::string> names = {"paper", "robust"};
+  return names;
+}
+
+Params preset_params(std::string_view name) {
+  Params p;  // the spec's values
+  if (name == "paper") return p;
+  if (name == "robust") {
+    p.id_handover = true;
+    return p;
+  }
+  std::string known;
+  for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown preset \"" + std::string(name) + "\" (known: " + known + ")");
 }
 
 void Params::validate() const {
@@ -152,6 +181,10 @@ void Params::validate() const {
   require(line_merge_gap_px >= 0, "line_merge_gap_px must be >= 0");
   require(line_merge_angle_deg >= 0 && line_merge_angle_deg <= 90, "line_merge_angle_deg must be 0..90");
   require(cluster_merge_angle_deg >= 0 && cluster_merge_angle_deg <= 90, "cluster_merge_angle_deg must be 0..90");
+  require(handover_angle_deg >= 0 && handover_angle_deg <= 90, "handover_angle_deg must be 0..90");
+  require(handover_distance_px >= 0 && handover_age_us >= 0 && handover_stale_us >= 0,
+          "handover_distance_px, handover_age_us and handover_stale_us must be >= 0");
+  require(birth_join_distance_px >= 0, "birth_join_distance_px must be >= 0");
   require(refit_interval_us > 0, "refit_interval_us must be > 0");
   require(check_interval_us > 0 && check_interval_us % refit_interval_us == 0,
           "check_interval_us must be a positive multiple of refit_interval_us");

@@ -65,6 +65,24 @@ struct Params {
   // §10 output
   bool output_initializing = false;
 
+  // Extensions beyond the spec (docs/algorithm.md, "Presets"). The values
+  // here are the spec's behaviour (preset `paper`); preset `robust` turns
+  // them on. Each is host-side (commit / ticks), so the backends' verdicts
+  // and kernels are untouched.
+  // ID hand-over: a line that becomes ACTIVE inherits the ID of a line lost
+  // recently (deleted, or stale: hibernated or without events) that it
+  // continues: directions within the angle, and its position, predicted
+  // back to the lost line's last event, within the distance of that line.
+  bool id_handover = false;
+  double handover_angle_deg = 5.0;
+  double handover_distance_px = 8.0;
+  Micros handover_age_us = 1000000;   // a deleted line's ID stays available this long
+  Micros handover_stale_us = 30000;   // a live line is a donor once without events this long
+  // Duplicates at birth: a promotion that the merge test does not join to
+  // a line still joins an aligned ACTIVE or HIBERNATED line whose band (this
+  // far from its inferred line, overlapping it) it lies in. 0: off (spec).
+  double birth_join_distance_px = 0.0;
+
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;
 };
@@ -78,9 +96,22 @@ struct ParamInfo {
   std::string name;
   std::string value;  // current value as text
   std::string help;
+  // An extension parameter at the spec's value: summaries leave it out, so a
+  // run with the spec's behaviour writes the same summary as before the
+  // extensions existed (reading back starts from the spec's values).
+  bool spec_default = false;
 };
 // Every parameter in table order; `value` is also valid JSON (a number, or
 // true / false).
 std::vector<ParamInfo> list_params(const Params& p);
+
+// Named starting points for the parameters: "paper" (the spec's behaviour,
+// bit for bit; also Params{}) and "robust" (the extensions on). Parameter
+// files and --set apply on top. Throws std::invalid_argument for an unknown
+// name, listing the known ones.
+Params preset_params(std::string_view name);
+const std::vector<std::string>& preset_names();
+// The preset the CLI starts from when none is named.
+inline constexpr const char* kDefaultPreset = "paper";
 
 }  // namespace pltrack

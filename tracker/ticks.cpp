@@ -84,7 +84,7 @@ void TrackerCore::check(Micros now) {
   check_clusters(now);
   check_lines(now);
   merge_lines(now);
-  assign_ids();
+  assign_ids(now);
   refresh(now);
   emit_tracks(now);
 }
@@ -153,6 +153,7 @@ void TrackerCore::check_lines(Micros now) {
       remove = !(m.x >= 0 && m.y >= 0 && m.x < sensor_.width && m.y < sensor_.height);
     }
     removed[i] = remove;
+    if (remove && params_.id_handover && l.id >= 0) remember_lost(l, now);
   }
   remove_lines(removed);
 }
@@ -209,13 +210,98 @@ void TrackerCore::remove_lines(const std::vector<bool>& remove) {
   lines_.resize(w);
 }
 
-void TrackerCore::assign_ids() {
+void TrackerCore::assign_ids(Micros now) {
+  if (!params_.id_handover) {
+    for (Line& l : lines_) {
+      if (l.state == LineState::Active && l.id < 0) {
+        l.id = next_id_++;
+        ++counts_.ids_given;
+      }
+    }
+    return;
+  }
+  std::erase_if(lost_, [&](const LostLine& d) { return now - d.lost_t > params_.handover_age_us; });
+  std::vector<bool> taken(lines_.size(), false);  // live donors whose ID moved on: removed below
+  bool any_taken = false;
   for (Line& l : lines_) {
-    if (l.state == LineState::Active && l.id < 0) {
-      l.id = next_id_++;
-      ++counts_.ids_given;
+    if (l.state != LineState::Active || l.id >= 0) continue;
+    l.id = take_handover_id(l, now, taken);
+    if (l.id >= 0) {
+      any_taken = true;
+      continue;
+    }
+    l.id = next_id_++;
+    ++counts_.ids_given;
+  }
+  if (any_taken) remove_lines(taken);  // their IDs live on in the new lines
+}
+
+void TrackerCore::remember_lost(const Line& l, Micros now) {
+  if (l.fit.degenerate) return;
+  // Where the line was at its last event, moving as its fit says (also for a
+  // hibernated line, whose match geometry stands still at the centroid).
+  const LineGeom moving = make_line_geom(l.fit, LineState::Active, l.events.origin(), params_);
+  LostLine d;
+  d.id = l.id;
+  d.at = line_midpoint(moving, l.last_event_t);
+  d.dx = l.fit.dx;
+  d.dy = l.fit.dy;
+  d.ux = moving.ux;
+  d.uy = moving.uy;
+  d.length = l.fit.length;
+  d.last_event_t = l.last_event_t;
+  d.lost_t = now;
+  lost_.push_back(d);
+}
+
+// The ID a line that has just become ACTIVE continues, or -1. Candidates:
+// lines deleted within handover_age_us, and live lines with an ID that had
+// no event for handover_stale_us (after a reversal the old line overshoots
+// the edge and starves while the new one forms on the edge). A candidate
+// matches when the directions are within the angle and the new line's
+// midpoint, predicted back to the candidate's last event, lies within the
+// distance of the candidate's line there and on its extent; the nearest
+// wins (ties: the lower ID). A live candidate whose ID moves on is deleted.
+std::int64_t TrackerCore::take_handover_id(const Line& fresh, Micros now, std::vector<bool>& taken) {
+  if (fresh.fit.degenerate) return -1;
+  double best = params_.handover_distance_px;
+  std::int64_t best_id = -1;
+  std::ptrdiff_t best_live = -1, best_lost = -1;
+  const auto consider = [&](std::int64_t id, const Point2& at, double dx, double dy, double ux, double uy, double length,
+                            Micros t_ref) {
+    if (!directions_within(fresh.fit.dx, fresh.fit.dy, dx, dy, cos_handover_)) return false;
+    const Point2 m = line_midpoint(fresh.geom, t_ref);
+    const double across = std::fabs(ux * (m.x - at.x) + uy * (m.y - at.y));
+    const double along = std::fabs(dx * (m.x - at.x) + dy * (m.y - at.y));
+    if (along > (length + fresh.fit.length) / 2 + params_.line_reach_px) return false;
+    if (across < best || (across == best && best_id >= 0 && id < best_id)) {
+      best = across;
+      best_id = id;
+      return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const Line& d = lines_[i];
+    if (&d == &fresh || taken[i] || d.id < 0 || d.fit.degenerate) continue;
+    if (now - d.last_event_t < params_.handover_stale_us) continue;
+    const LineGeom moving = make_line_geom(d.fit, LineState::Active, d.events.origin(), params_);
+    if (consider(d.id, line_midpoint(moving, d.last_event_t), d.fit.dx, d.fit.dy, moving.ux, moving.uy, d.fit.length,
+                 d.last_event_t)) {
+      best_live = static_cast<std::ptrdiff_t>(i);
+      best_lost = -1;
     }
   }
+  for (std::size_t k = 0; k < lost_.size(); ++k) {
+    const LostLine& d = lost_[k];
+    if (consider(d.id, d.at, d.dx, d.dy, d.ux, d.uy, d.length, d.last_event_t)) {
+      best_lost = static_cast<std::ptrdiff_t>(k);
+      best_live = -1;
+    }
+  }
+  if (best_live >= 0) taken[static_cast<std::size_t>(best_live)] = true;
+  if (best_lost >= 0) lost_.erase(lost_.begin() + best_lost);
+  return best_id;
 }
 
 void TrackerCore::emit_tracks(Micros now) {

@@ -101,7 +101,9 @@ class TrackerCore {
   void check_clusters(Micros now);
   void check_lines(Micros now);
   void merge_lines(Micros now);
-  void assign_ids();
+  void assign_ids(Micros now);
+  void remember_lost(const Line& l, Micros now);
+  std::int64_t take_handover_id(const Line& fresh, Micros now, std::vector<bool>& taken);
   void emit_tracks(Micros now);
   void compact_clusters();
   void remove_lines(const std::vector<bool>& remove);
@@ -117,6 +119,20 @@ class TrackerCore {
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;
+  // Lines with an ID deleted at a check, kept for the ID hand-over
+  // (params.id_handover) for handover_age_us: where the line was at its last
+  // event, in the motion model it had then.
+  struct LostLine {
+    std::int64_t id = -1;
+    Point2 at;              // midpoint at last_event_t
+    double dx = 1, dy = 0;  // unit direction
+    double ux = 0, uy = 1;  // unit normal
+    double length = 0;
+    Micros last_event_t = 0;
+    Micros lost_t = 0;
+  };
+  std::vector<LostLine> lost_;
+  double cos_handover_ = 1;
   Surface unassigned_;
   std::int64_t next_line_key_ = 0;
   std::int64_t next_cluster_key_ = 0;

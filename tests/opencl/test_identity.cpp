@@ -162,9 +162,13 @@ TEST(OpenClIdentity, SimulatedScenariosManySeeds) {
     std::uint64_t seeds;
   };
   const Case cases[] = {{"powerline-flight", 1.5, 3}, {"dense-64", 0.3, 2}, {"texture-clutter", 0.3, 2},
-                        {"rope-yaw", 0.5, 2},         {"parallel-pass", 1.0, 2}};
+                        {"rope-yaw", 0.5, 2},         {"parallel-pass", 1.0, 2}, {"reversal", 1.5, 2},
+                        {"fast-turn", 1.0, 1}};
   for (const Case& c : cases) {
     for (std::uint64_t seed = 1; seed <= c.seeds; ++seed) {
+      // Every preset on every stream: the extensions live in the shared
+      // commit and ticks, and must not move a verdict.
+      const char* preset = seed % 2 ? "robust" : "paper";
       test::TempDir tmp;
       sim::SimRunOptions so;
       so.scenario = c.scenario;
@@ -173,9 +177,10 @@ TEST(OpenClIdentity, SimulatedScenariosManySeeds) {
       so.events_path = tmp.file("sim.bin");
       sim::simulate_files(so);
       for (const std::size_t batch : {std::size_t{4096}, std::size_t{1000000}}) {
-        const std::string what = std::string(c.scenario) + " seed " + std::to_string(seed) + " batch " + std::to_string(batch);
+        const std::string what = std::string(c.scenario) + " seed " + std::to_string(seed) + " batch " +
+                                 std::to_string(batch) + " preset " + preset;
         SCOPED_TRACE(what);
-        expect_identical_file(so.events_path, batch, what, tmp);
+        expect_identical_file(so.events_path, batch, what, tmp, preset_params(preset));
       }
     }
   }
@@ -212,7 +217,7 @@ TEST(OpenClIdentity, SyntheticLinesManySeedsAndParameters) {
     so.lines = 3 + static_cast<int>(seed % 6);
     so.duration_us = 250000;
     const EventBatch s = test::synth_stream(seed, so);
-    Params p;
+    Params p = preset_params(seed % 2 ? "robust" : "paper");
     if (seed % 3 == 1) p.hibernation = false;
     if (seed % 4 == 2) p.refit_interval_us = 2500, p.check_interval_us = 10000;
     if (seed % 5 == 3) p.output_initializing = true, p.flush_final_check = true;

@@ -62,6 +62,9 @@ struct Case {
   double duration_s = 0;
   std::optional<SensorSize> sensor;
   bool hibernation = true;
+  // "paper": the spec's behaviour, whose lines were pinned before presets
+  // existed and must never change; other presets have their own lines.
+  std::string preset = "paper";
 };
 
 std::vector<Case> cases() {
@@ -82,6 +85,16 @@ std::vector<Case> cases() {
       {"sim-parallel-pass", "", "parallel-pass", 4, {}, true},
       {"sim-texture-clutter", "", "texture-clutter", 3, {}, true},
       {"sim-dense-64", "", "dense-64", 2, {}, true},
+      {"sim-reversal", "", "reversal", 4, {}, true},
+      {"sim-fast-turn", "", "fast-turn", 3, {}, true},
+      {"robust-apriltag", "davis346_apriltag.txt", "", 0, {}, true, "robust"},
+      {"robust-sim-powerline-flight", "", "powerline-flight", 10, {}, true, "robust"},
+      {"robust-sim-rope-yaw", "", "rope-yaw", 4, {}, true, "robust"},
+      {"robust-sim-parallel-pass", "", "parallel-pass", 4, {}, true, "robust"},
+      {"robust-sim-texture-clutter", "", "texture-clutter", 3, {}, true, "robust"},
+      {"robust-sim-dense-64", "", "dense-64", 2, {}, true, "robust"},
+      {"robust-sim-reversal", "", "reversal", 4, {}, true, "robust"},
+      {"robust-sim-fast-turn", "", "fast-turn", 3, {}, true, "robust"},
   };
 }
 
@@ -125,6 +138,7 @@ TEST_P(Digests, OutputsMatchThePinnedDigests) {
     o.input = test::data_file(c.data_file);
   }
   o.reader.sensor = c.sensor;
+  o.params = preset_params(c.preset);
   o.params.hibernation = c.hibernation;
   const auto expected = pinned();
   for (const std::string& backend : backends()) {

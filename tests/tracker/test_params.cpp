@@ -83,6 +83,36 @@ TEST(Params, SummaryParamsBlockReadsBackAsAParameterFile) {
   EXPECT_EQ(params_to_json(p), params_to_json(q));
 }
 
+TEST(Params, PaperPresetIsTheSpecAndRobustDiffersOnlyInExtensions) {
+  EXPECT_EQ(params_to_json(preset_params("paper")), params_to_json(Params{}));
+  const Params r = preset_params("robust");
+  EXPECT_TRUE(r.id_handover);
+  EXPECT_NO_THROW(r.validate());
+  const auto spec = list_params(Params{});
+  const auto rob = list_params(r);
+  ASSERT_EQ(spec.size(), rob.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < spec.size(); ++i) {
+    if (spec[i].value == rob[i].value) continue;
+    ++differ;
+    EXPECT_TRUE(spec[i].spec_default) << spec[i].name << ": a spec parameter changed by a preset";
+  }
+  EXPECT_GT(differ, 0);
+  EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
+}
+
+TEST(Params, SummaryLeavesOutExtensionsAtTheSpecsValueAndReadsBack) {
+  // A spec run writes the summary it wrote before the extensions existed.
+  EXPECT_EQ(params_to_json(Params{}).find("handover"), std::string::npos);
+  const Params r = preset_params("robust");
+  const std::string j = params_to_json(r);
+  EXPECT_NE(j.find("\"id_handover\": true"), std::string::npos) << j;
+  Params q;
+  apply_params_json(q, j, "robust.json");
+  EXPECT_EQ(params_to_json(q), j);
+  EXPECT_TRUE(q.id_handover);
+}
+
 TEST(Params, ValidateRejectsCheckNotMultipleOfRefit) {
   Params p;
   p.check_interval_us = 12000;
