@@ -130,6 +130,8 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
         if (a.fit.degenerate || a.state == LineState::Initializing) continue;
         const LineShape sa = line_shape(a, t);
         if (!lines_aligned(sa, b, band) || !lines_overlap(sa, b)) continue;
+        const double dv = (fresh.geom.mvx - a.geom.mvx) * sa.ux + (fresh.geom.mvy - a.geom.mvy) * sa.uy;  // px/ms
+        if (std::fabs(dv) * 1000.0 < params_.birth_join_min_dv_px_s) continue;
         a.events.merge_from(c.events);
         a.last_event_t = t;
         a.dirty = true;

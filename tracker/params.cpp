@@ -65,6 +65,7 @@ const std::vector<Entry>& entries() {
       {"handover_age_us", &Params::handover_age_us, "... a deleted line's ID stays available this long", true},
       {"handover_stale_us", &Params::handover_stale_us, "... a live line gives its ID once without events this long", true},
       {"birth_join_distance_px", &Params::birth_join_distance_px, "extension: a promotion this close to an aligned, overlapping line joins it (0: off)", true},
+      {"birth_join_min_dv_px_s", &Params::birth_join_min_dv_px_s, "... only when their speeds across the line differ by this, px/s (0: any)", true},
   };
   return table;
 }
@@ -156,6 +157,8 @@ Params preset_params(std::string_view name) {
   if (name == "paper") return p;
   if (name == "robust") {
     p.id_handover = true;
+    p.birth_join_distance_px = 10.0;
+    p.birth_join_min_dv_px_s = 30.0;
     return p;
   }
   std::string known;
@@ -184,7 +187,8 @@ void Params::validate() const {
   require(handover_angle_deg >= 0 && handover_angle_deg <= 90, "handover_angle_deg must be 0..90");
   require(handover_distance_px >= 0 && handover_age_us >= 0 && handover_stale_us >= 0,
           "handover_distance_px, handover_age_us and handover_stale_us must be >= 0");
-  require(birth_join_distance_px >= 0, "birth_join_distance_px must be >= 0");
+  require(birth_join_distance_px >= 0 && birth_join_min_dv_px_s >= 0,
+          "birth_join_distance_px and birth_join_min_dv_px_s must be >= 0");
   require(refit_interval_us > 0, "refit_interval_us must be > 0");
   require(check_interval_us > 0 && check_interval_us % refit_interval_us == 0,
           "check_interval_us must be a positive multiple of refit_interval_us");

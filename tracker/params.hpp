@@ -82,6 +82,10 @@ struct Params {
   // a line still joins an aligned ACTIVE or HIBERNATED line whose band (this
   // far from its inferred line, overlapping it) it lies in. 0: off (spec).
   double birth_join_distance_px = 0.0;
+  // ... and only when the two disagree on the speed across the line by at
+  // least this (a reversal or a turn; a neighbour moving alike is a
+  // separate line). 0: any.
+  double birth_join_min_dv_px_s = 0.0;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

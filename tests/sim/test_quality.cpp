@@ -83,5 +83,61 @@ TEST_F(PowerlineQuality, TruthRotatedByNinetyDegreesMatchesNothing) {
   EXPECT_LT(q.coverage, 0.05);
 }
 
+// The robust preset's gains, guarded on a seed the parameters were not
+// tuned on (they were chosen on seeds 1-3): on a stream of sharp reversals
+// the spec's tracker starts a new line (and ID) after nearly every turn,
+// the robust one keeps one ID per line. Both presets run, so the test
+// fails if the gain goes, and also if the stream stops being hard for the
+// spec's tracker (then it would prove nothing).
+class PresetQuality : public ::testing::Test {
+ protected:
+  static Quality run(const std::string& scenario, std::uint64_t seed, double seconds, const std::string& preset) {
+    pltrack::test::TempDir tmp;
+    SimRunOptions o;
+    o.scenario = scenario;
+    o.seed = seed;
+    o.duration_s = seconds;
+    o.events_path = tmp.file("s.bin");
+    o.truth_path = tmp.file("truth.csv");
+    simulate_files(o);
+    TrackOptions t;
+    t.input = o.events_path;
+    t.params = preset_params(preset);
+    t.tracks_path = tmp.file("tracks.csv");
+    run_track(t);
+    return evaluate(read_tracks_csv(t.tracks_path), read_truth_csv(o.truth_path), {});
+  }
+};
+
+TEST_F(PresetQuality, ReversalsKeepOneIdPerLineWithTheRobustPreset) {
+  const Quality paper = run("reversal", 7, 4.0, "paper");
+  const Quality robust = run("reversal", 7, 4.0, "robust");
+  EXPECT_EQ(robust.true_lines, 3u);
+  EXPECT_GT(paper.ids_per_true_line, 4.0) << paper.json({});
+  EXPECT_GT(paper.spurious_fraction, 0.2);
+  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
+  EXPECT_GE(robust.coverage, 0.9);
+  EXPECT_LE(robust.spurious_fraction, 0.1);
+  EXPECT_LE(robust.position_rmse_px, 1.0);
+  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+  EXPECT_GE(robust.mean_lifetime_s, 3.0);
+}
+
+TEST_F(PresetQuality, RopeYawHasFewerIdsAndLessSpuriousTimeWithTheRobustPreset) {
+  const Quality paper = run("rope-yaw", 7, 4.0, "paper");
+  const Quality robust = run("rope-yaw", 7, 4.0, "robust");
+  EXPECT_LT(robust.ids_per_true_line, 0.6 * paper.ids_per_true_line) << paper.json({}) << robust.json({});
+  EXPECT_LT(robust.spurious_fraction, paper.spurious_fraction);
+  EXPECT_GT(robust.coverage, paper.coverage);
+}
+
+TEST_F(PresetQuality, PowerlineFlightIsUnchangedByTheRobustPreset) {
+  const Quality paper = run("powerline-flight", 7, 8.0, "paper");
+  const Quality robust = run("powerline-flight", 7, 8.0, "robust");
+  EXPECT_TRUE(Bounds::good(robust)) << robust.json({});
+  EXPECT_LE(robust.ids_per_true_line, paper.ids_per_true_line);
+  EXPECT_GE(robust.coverage, paper.coverage - 0.005);
+}
+
 }  // namespace
 }  // namespace pltrack::sim
