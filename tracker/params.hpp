@@ -70,9 +70,9 @@ struct Params {
   // them on. Each is host-side (commit / ticks), so the backends' verdicts
   // and kernels are untouched.
   // ID hand-over: a line that becomes ACTIVE inherits the ID of a line lost
-  // recently (deleted, or stale: hibernated or without events) that it
-  // continues: directions within the angle, and its position, predicted
-  // back to the lost line's last event, within the distance of that line.
+  // recently (deleted, or stale: without events) that it continues:
+  // directions within the angle, and its position, predicted back to the
+  // lost line's last event, within the distance of that line.
   bool id_handover = false;
   double handover_angle_deg = 5.0;
   double handover_distance_px = 8.0;
@@ -100,6 +100,7 @@ struct ParamInfo {
   std::string name;
   std::string value;  // current value as text
   std::string help;
+  std::string range;  // the accepted values, e.g. "0..90" or "> 0, <= 1e+06"; empty: any
   // An extension parameter at the spec's value: summaries leave it out, so a
   // run with the spec's behaviour writes the same summary as before the
   // extensions existed (reading back starts from the spec's values).

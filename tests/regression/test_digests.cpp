@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ struct Case {
   // existed and must never change; other presets have their own lines.
   std::string preset = "paper";
 };
+
+// gtest prints the case by name, not as bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<Case> cases() {
   const SensorSize davis240{240, 180};
