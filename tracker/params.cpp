@@ -184,6 +184,10 @@ Params preset_params(std::string_view name) {
     p.id_handover = true;
     p.birth_join_distance_px = 10.0;
     p.birth_join_min_dv_px_s = 30.0;
+    // A longer memory of the neighbourhood filter (§3, spec 70 ms): in slow
+    // passes (a few px/s) a line's pixels fire too rarely for 3 neighbours
+    // within 70 ms, so most of its events were filtered out.
+    p.neighbourhood_max_age_us = 150000;
     return p;
   }
   std::string known;

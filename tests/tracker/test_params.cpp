@@ -87,21 +87,19 @@ TEST(Params, SummaryParamsBlockReadsBackAsAParameterFile) {
   EXPECT_EQ(params_to_json(p), params_to_json(q));
 }
 
-TEST(Params, PaperPresetIsTheSpecAndRobustDiffersOnlyInExtensions) {
+TEST(Params, PaperPresetIsTheSpecAndRobustChangesOnlyWhatItDocuments) {
   EXPECT_EQ(params_to_json(preset_params("paper")), params_to_json(Params{}));
   const Params r = preset_params("robust");
-  EXPECT_TRUE(r.id_handover);
   EXPECT_NO_THROW(r.validate());
   const auto spec = list_params(Params{});
   const auto rob = list_params(r);
   ASSERT_EQ(spec.size(), rob.size());
-  int differ = 0;
+  std::string differ;
   for (std::size_t i = 0; i < spec.size(); ++i) {
-    if (spec[i].value == rob[i].value) continue;
-    ++differ;
-    EXPECT_TRUE(spec[i].spec_default) << spec[i].name << ": a spec parameter changed by a preset";
+    if (spec[i].value != rob[i].value) differ += spec[i].name + " ";
   }
-  EXPECT_GT(differ, 0);
+  // docs/algorithm.md, "Presets", lists exactly these.
+  EXPECT_EQ(differ, "neighbourhood_max_age_us id_handover birth_join_distance_px birth_join_min_dv_px_s ");
   EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
 }
 
