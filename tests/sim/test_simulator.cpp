@@ -288,5 +288,35 @@ TEST(Scenarios, PowerlineFlightHasPausesAndStaysInFrame) {
   EXPECT_LT(still_ms, 30000);
 }
 
+TEST(Scenarios, ReversalFlipsTheSpeedWithinTwentyMillisecondsAndStaysInFrame) {
+  const Scenario s = build_scenario("reversal", scenario_params("reversal"), SensorSize{}, 2);
+  ASSERT_EQ(s.scene.lines.size(), 3u);
+  // The middle line (parallax 1) moves at 180 px/s across itself; the
+  // outer ones at 0.65 and 1.35 times that.
+  auto across = [&](std::size_t i, double t) { return -s.scene.line_at(i, t).distance(s.scene.centre()); };
+  int reversals = 0;
+  double last_sign = 0;
+  for (int ms = 1; ms < 20000; ++ms) {
+    const double t = ms * 1e-3;
+    const double v = (across(1, t + 1e-4) - across(1, t - 1e-4)) / 2e-4;
+    for (std::size_t i = 0; i < 3; ++i) {
+      ASSERT_LT(std::fabs(across(i, t)), 125.0) << "line " << i << " leaves the frame at " << t;
+    }
+    if (std::fabs(v) < 1.0) continue;  // inside a turn
+    const double sign = v > 0 ? 1 : -1;
+    if (last_sign != 0 && sign != last_sign) ++reversals;
+    last_sign = sign;
+    // Between turns the speed is the full 180 px/s; a turn lasts 20 ms, so
+    // 21 ms after a time inside a turn the speed is full again.
+    if (std::fabs(v) < 179.0) {
+      const double after = (across(1, t + 0.0211) - across(1, t + 0.0209)) / 2e-4;
+      EXPECT_NEAR(std::fabs(after), 180.0, 1.0) << "a turn longer than 20 ms at " << t;
+    }
+  }
+  // 2 x 35 px (+-15 %) at 180 px/s: a reversal every 0.39 s or so.
+  EXPECT_GT(reversals, 40);
+  EXPECT_LT(reversals, 65);
+}
+
 }  // namespace
 }  // namespace pltrack::sim
