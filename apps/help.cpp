@@ -24,7 +24,9 @@ constexpr Entry kOptions[] = {
      "  --device N           OpenCL device, as numbered by `pltrack devices` (default:\n"
      "                       $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)\n"
      "  --kernels-dir DIR    build the OpenCL kernels from DIR (default: $PLTRACK_KERNELS_DIR, else embedded)\n"
-     "  --params F.json      tracker parameters from a JSON file (default: built-in values, `pltrack params`)\n"
+     "  --preset NAME        starting parameters: paper (the spec) or robust (docs/algorithm.md \"Presets\")\n"
+     "                       (default: paper)\n"
+     "  --params F.json      tracker parameters from a JSON file, on top of the preset (`pltrack params`)\n"
      "  --set name=value     one parameter, after --params; repeatable\n"
      "  --no-hibernation     never hibernate lines: the Everding-style baseline (default: hibernation on)\n"
      "  --tracks OUT.csv     tracks, one row per line with an ID at every check (default: not written)\n"
@@ -35,7 +37,8 @@ constexpr Entry kOptions[] = {
      "  --quiet              no progress line and no report on stderr (default: both, progress on a terminal)\n"
      "  An output \"-\" is standard output; missing folders of outputs are created.\n"},
     {"params",
-     "  --params F.json      start from a JSON file (default: built-in values)\n"
+     "  --preset NAME        starting parameters: paper (the spec) or robust (default: paper)\n"
+     "  --params F.json      a JSON file on top of the preset\n"
      "  --set name=value     one parameter; repeatable\n"},
     {"simulate",
      "  --list               list the scenarios and their parameters, then exit\n"
