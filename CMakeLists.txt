@@ -13,9 +13,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(PLTRACK_WERROR "Treat warnings as errors" OFF)
 option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PLTRACK_TSAN "Build with ThreadSanitizer (scripts/tsan.sh)" OFF)
 option(PLTRACK_BUILD_TESTS "Build the tests" ON)
 option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
+option(PLTRACK_TBB "Build the oneTBB backend (tbb/) when oneTBB is found" ON)
 
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
@@ -26,6 +28,14 @@ endif()
 if(PLTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PLTRACK_TSAN)
+  if(PLTRACK_SANITIZE)
+    message(FATAL_ERROR "PLTRACK_TSAN and PLTRACK_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,6 +52,14 @@ add_subdirectory(reference)  # the scalar backend
 if(PLTRACK_OPENCL)
   find_package(OpenCL REQUIRED)  # -DPLTRACK_OPENCL=OFF builds without the opencl backend
   add_subdirectory(host)
+endif()
+if(PLTRACK_TBB)
+  find_package(TBB CONFIG)  # libtbb-dev; without it the tbb backend is left out
+  if(TBB_FOUND)
+    add_subdirectory(tbb)
+  else()
+    message(STATUS "oneTBB not found: building without the tbb backend")
+  endif()
 endif()
 add_subdirectory(pipeline)
 add_subdirectory(sim)

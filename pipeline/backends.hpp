@@ -18,6 +18,7 @@ class Runtime;
 }
 
 struct BackendOptions {
+  int threads = 0;          // tbb backend: worker threads (0: every hardware thread)
   int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
 };
