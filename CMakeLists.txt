@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS ON)   # __int128 for exact moment sums
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every static library also goes into the Python module (a shared object):
+# position-independent code throughout (outputs do not depend on it).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(PLTRACK_WERROR "Treat warnings as errors" OFF)
 option(PLTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
@@ -18,6 +21,7 @@ option(PLTRACK_BUILD_TESTS "Build the tests" ON)
 option(PLTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(PLTRACK_OPENCL "Build the OpenCL backend (host/, kernels/)" ON)
 option(PLTRACK_TBB "Build the oneTBB backend (tbb/) when oneTBB is found" ON)
+option(PLTRACK_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
 
 # -ffp-contract=off: no fused multiply-add may change a floating-point
 # decision between builds or between the host code paths of the two backends.
@@ -65,6 +69,9 @@ add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(render)     # frames, PNG / GIF / mp4 of events and tracks
 add_subdirectory(apps)
+if(PLTRACK_PYTHON)
+  add_subdirectory(python)     # the pltrack Python module, build/python/
+endif()
 
 if(PLTRACK_BUILD_TESTS)
   enable_testing()
