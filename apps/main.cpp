@@ -16,12 +16,12 @@ const Command kCommands[] = {
      "print one JSON object with the file's event figures (events, on, sums, times, size, format; a bag's topics)",
      cmd_info},
     {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend reference|tbb|opencl] [--batch N] [--threads N] "
-              "[--device N] [--kernels-dir DIR] [--no-hibernation] [--drop-invalid] [--params F.json] "
-              "[--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json]",
+              "[--device N] [--kernels-dir DIR] [--preset paper|robust] [--no-hibernation] [--drop-invalid] "
+              "[--params F.json] [--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json]",
      "run the line tracker over an event file (--threads N: the tbb backend's threads, default every hardware "
      "thread)",
      cmd_track},
-    {"params", "pltrack params [--params F.json] [--set name=value]...",
+    {"params", "pltrack params [--preset paper|robust] [--params F.json] [--set name=value]...",
      "list every tracker parameter with its value and meaning", cmd_params},
     {"simulate", "pltrack simulate SCENARIO [--seed N] [--duration S] [--sensor WxH] [--set name=value]... "
                  "--out EVENTS.bin [--truth TRUTH.csv] [--summary OUT.json] | pltrack simulate --list",

@@ -30,6 +30,7 @@ struct Entry {
   Member member;
   const char* help;
   Range range = kAny;
+  bool extension = false;  // not in the spec: Params{} holds the spec's behaviour
 };
 
 std::string Range::text() const {
@@ -83,6 +84,13 @@ const std::vector<Entry>& entries() {
       {"check_interval_us", &Params::check_interval_us, "periodic check grid (a multiple of the refit interval)", {0, 1e12, true}},
       {"flush_final_check", &Params::flush_final_check, "run one more check tick after the last event", kAny},
       {"output_initializing", &Params::output_initializing, "also write INITIALIZING lines to the tracks (id -1)", kAny},
+      {"id_handover", &Params::id_handover, "extension: a new ACTIVE line inherits the ID of a lost line it continues", kAny, true},
+      {"handover_angle_deg", &Params::handover_angle_deg, "... directions within this angle", kAngle, true},
+      {"handover_distance_px", &Params::handover_distance_px, "... position (predicted back to the lost line's last event) within this of its line", kLength, true},
+      {"handover_age_us", &Params::handover_age_us, "... a deleted line's ID stays available this long", kTime, true},
+      {"handover_stale_us", &Params::handover_stale_us, "... a live line gives its ID once without events this long", kTime, true},
+      {"birth_join_distance_px", &Params::birth_join_distance_px, "extension: a promotion this close to an aligned, overlapping line joins it (0: off)", kLength, true},
+      {"birth_join_min_dv_px_s", &Params::birth_join_min_dv_px_s, "... only when their speeds across the line differ by this, px/s (0: any)", kLength, true},
   };
   return table;
 }
@@ -155,10 +163,36 @@ void set_param(Params& p, std::string_view name, std::string_view value) {
 
 std::vector<ParamInfo> list_params(const Params& p) {
   std::vector<ParamInfo> out;
+  static const Params spec;
   for (const auto& e : entries()) {
-    out.push_back({e.name, value_text(p, e.member), e.help, e.range.contains(-1e300) ? "" : e.range.text()});
+    std::string v = value_text(p, e.member);
+    const bool at_spec = e.extension && v == value_text(spec, e.member);
+    out.push_back({e.name, std::move(v), e.help, e.range.contains(-1e300) ? "" : e.range.text(), at_spec});
   }
   return out;
+}
+
+const std::vector<std::string>& preset_names() {
+  static const std::vector<std::string> names = {"paper", "robust"};
+  return names;
+}
+
+Params preset_params(std::string_view name) {
+  Params p;  // the spec's values
+  if (name == "paper") return p;
+  if (name == "robust") {
+    p.id_handover = true;
+    p.birth_join_distance_px = 10.0;
+    p.birth_join_min_dv_px_s = 30.0;
+    // A longer memory of the neighbourhood filter (§3, spec 70 ms): in slow
+    // passes (a few px/s) a line's pixels fire too rarely for 3 neighbours
+    // within 70 ms, so most of its events were filtered out.
+    p.neighbourhood_max_age_us = 150000;
+    return p;
+  }
+  std::string known;
+  for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown preset \"" + std::string(name) + "\" (known: " + known + ")");
 }
 
 void Params::validate() const {

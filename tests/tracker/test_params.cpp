@@ -87,6 +87,34 @@ TEST(Params, SummaryParamsBlockReadsBackAsAParameterFile) {
   EXPECT_EQ(params_to_json(p), params_to_json(q));
 }
 
+TEST(Params, PaperPresetIsTheSpecAndRobustChangesOnlyWhatItDocuments) {
+  EXPECT_EQ(params_to_json(preset_params("paper")), params_to_json(Params{}));
+  const Params r = preset_params("robust");
+  EXPECT_NO_THROW(r.validate());
+  const auto spec = list_params(Params{});
+  const auto rob = list_params(r);
+  ASSERT_EQ(spec.size(), rob.size());
+  std::string differ;
+  for (std::size_t i = 0; i < spec.size(); ++i) {
+    if (spec[i].value != rob[i].value) differ += spec[i].name + " ";
+  }
+  // docs/algorithm.md, "Presets", lists exactly these.
+  EXPECT_EQ(differ, "neighbourhood_max_age_us id_handover birth_join_distance_px birth_join_min_dv_px_s ");
+  EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
+}
+
+TEST(Params, SummaryLeavesOutExtensionsAtTheSpecsValueAndReadsBack) {
+  // A spec run writes the summary it wrote before the extensions existed.
+  EXPECT_EQ(params_to_json(Params{}).find("handover"), std::string::npos);
+  const Params r = preset_params("robust");
+  const std::string j = params_to_json(r);
+  EXPECT_NE(j.find("\"id_handover\": true"), std::string::npos) << j;
+  Params q;
+  apply_params_json(q, j, "robust.json");
+  EXPECT_EQ(params_to_json(q), j);
+  EXPECT_TRUE(q.id_handover);
+}
+
 TEST(Params, EveryParameterIsRangeChecked) {
   // A value outside each parameter's range is rejected by name.
   for (const auto& [name, bad] : std::vector<std::pair<std::string, std::string>>{
@@ -106,7 +134,8 @@ TEST(Params, EveryParameterIsRangeChecked) {
   Params defaults;
   EXPECT_NO_THROW(defaults.validate());
   for (const ParamInfo& i : list_params(defaults)) {
-    if (i.name != "hibernation" && i.name != "flush_final_check" && i.name != "output_initializing") {
+    if (i.name != "hibernation" && i.name != "flush_final_check" && i.name != "output_initializing" &&
+        i.name != "id_handover") {
       EXPECT_FALSE(i.range.empty()) << i.name << " has no range";
     }
   }
