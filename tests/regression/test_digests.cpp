@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/backends.hpp"
 #include "pipeline/track_run.hpp"
 #include "sim/sim_run.hpp"
 #include "tests/support/cli.hpp"
@@ -102,16 +103,8 @@ std::vector<Case> cases() {
   };
 }
 
-std::vector<std::string> backends() {
-  std::vector<std::string> names = {"reference"};
-#ifdef PLTRACK_HAVE_TBB
-  names.push_back("tbb");
-#endif
-#ifdef PLTRACK_HAVE_OPENCL
-  names.push_back("opencl");
-#endif
-  return names;
-}
+// Every backend this build has: a new backend is held to the same digests.
+std::vector<std::string> backends() { return BackendFactory::available(); }
 
 // name -> "tracks=... labels=... summary=..."
 std::map<std::string, std::string> pinned() {
