@@ -100,6 +100,7 @@ class Tee final : public TrackerObserver {
     first_.on_label(index, label, object);
     if (second_) second_->on_label(index, label, object);
   }
+  bool wants_labels() const override { return first_.wants_labels() || (second_ && second_->wants_labels()); }
   void on_track(const TrackRow& row) override {
     first_.on_track(row);
     if (second_) second_->on_track(row);

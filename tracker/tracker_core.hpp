@@ -37,6 +37,10 @@ struct TrackRow {
 class TrackerObserver {
  public:
   virtual ~TrackerObserver() = default;
+  // Whether on_label is to be called at all. Asked once, when the core is
+  // built: an observer that drops every label (no labels output) then costs
+  // no virtual call per event.
+  virtual bool wants_labels() const { return true; }
   virtual void on_label(std::uint64_t /*index*/, Label /*label*/, std::int64_t /*object*/) {}
   virtual void on_track(const TrackRow& /*row*/) {}
 };
@@ -114,6 +118,7 @@ class TrackerCore {
   SensorSize sensor_;
   Params params_;
   TrackerObserver* observer_;
+  TrackerObserver* label_observer_;  // observer_ if it wants labels, else null
   ChainParams chain_params_;
   double cos_cluster_merge_;
   MergeRule merge_rule_;
