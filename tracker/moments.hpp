@@ -35,18 +35,36 @@ struct Moments {
   }
 
  private:
+  // The same sums as with every term widened to 128 bits, for less work:
+  // products of two coordinates fit 64 bits (|x|, |y| < 2^31), and the
+  // products with t are 64 x 64 -> 128-bit multiplications (one instruction
+  // on x86-64 and aarch64) instead of 128 x 128 ones with a sign factor.
   void accumulate(int x, int y, Micros dt, int sign) {
-    const Wide X = x, Y = y, T = dt;
-    n += sign;
-    sx += sign * X;
-    sy += sign * Y;
-    st += sign * T;
-    sxx += sign * X * X;
-    sxy += sign * X * Y;
-    sxt += sign * X * T;
-    syy += sign * Y * Y;
-    syt += sign * Y * T;
-    stt += sign * T * T;
+    const std::int64_t X = x, Y = y;
+    const Wide XT = Wide{X} * dt, YT = Wide{Y} * dt, TT = Wide{dt} * dt;
+    if (sign > 0) {
+      ++n;
+      sx += X;
+      sy += Y;
+      st += dt;
+      sxx += X * X;
+      sxy += X * Y;
+      sxt += XT;
+      syy += Y * Y;
+      syt += YT;
+      stt += TT;
+    } else {
+      --n;
+      sx -= X;
+      sy -= Y;
+      st -= dt;
+      sxx -= X * X;
+      sxy -= X * Y;
+      sxt -= XT;
+      syy -= Y * Y;
+      syt -= YT;
+      stt -= TT;
+    }
   }
 };
 
