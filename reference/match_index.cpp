@@ -92,10 +92,58 @@ bool MatchIndex::band_meets_cell(const Band& b, int cx, int cy) const {
 }
 
 void MatchIndex::cells_of(const Box& box, const Band& band, std::vector<std::uint32_t>& out) const {
-  for (int cy = box.cy0; box.cx0 <= box.cx1 && cy <= box.cy1; ++cy) {
-    for (int cx = box.cx0; cx <= box.cx1; ++cx) {
-      if (band_meets_cell(band, cx, cy)) out.push_back(static_cast<std::uint32_t>(cy * cols_ + cx));
+  if (box.cx0 > box.cx1) return;
+  if (!(std::isfinite(band.ux) && std::isfinite(band.uy)) || std::isnan(band.lo) || std::isnan(band.hi)) {
+    for (int cy = box.cy0; cy <= box.cy1; ++cy) {
+      for (int cx = box.cx0; cx <= box.cx1; ++cx) {
+        if (band_meets_cell(band, cx, cy)) out.push_back(static_cast<std::uint32_t>(cy * cols_ + cx));
+      }
     }
+    return;
+  }
+  // A line's box often spans the whole sensor, and testing every cell of it
+  // at every tick cost ~5 % of a flight. Within a row of cells, both ends of
+  // u . p over a cell, min and max, move one way with cx (the products with
+  // the cell's x0 and x1 are monotone in floating point too, and the row's
+  // y term is the same for the row). So "hi >= band.lo" and "lo <= band.hi"
+  // each switch once along the row, and the cells band_meets_cell keeps are
+  // one run, found by bisection: the same cells, in the same order.
+  const double lo_limit = band.lo - kBandMarginPx, hi_limit = band.hi + kBandMarginPx;
+  for (int cy = box.cy0; cy <= box.cy1; ++cy) {
+    const double y0 = cy * kCellPx, y1 = y0 + (kCellPx - 1);
+    const double ay = band.uy * y0, by = band.uy * y1;
+    const double ylo = std::min(ay, by), yhi = std::max(ay, by);
+    auto reaches_lo = [&](int cx) {  // hi >= lo_limit (written as in band_meets_cell: !(hi < lo_limit))
+      const double x0 = cx * kCellPx, x1 = x0 + (kCellPx - 1);
+      return !(std::max(band.ux * x0, band.ux * x1) + yhi < lo_limit);
+    };
+    auto within_hi = [&](int cx) {  // lo <= hi_limit
+      const double x0 = cx * kCellPx, x1 = x0 + (kCellPx - 1);
+      return !(std::min(band.ux * x0, band.ux * x1) + ylo > hi_limit);
+    };
+    // first_where(f, want): the first cx of the box at which f(cx) == want,
+    // for f switching once along the row (cx1 + 1 if never).
+    auto first_where = [&](auto&& f, bool want) {
+      int a = box.cx0, b = box.cx1 + 1;
+      while (a < b) {
+        const int m = a + (b - a) / 2;
+        if (f(m) == want) {
+          b = m;
+        } else {
+          a = m + 1;
+        }
+      }
+      return a;
+    };
+    int from, to;  // the run [from, to)
+    if (band.ux >= 0) {  // both ends rise with cx
+      from = first_where(reaches_lo, true);
+      to = first_where(within_hi, false);
+    } else {  // both ends fall with cx
+      from = first_where(within_hi, true);
+      to = first_where(reaches_lo, false);
+    }
+    for (int cx = from; cx < to; ++cx) out.push_back(static_cast<std::uint32_t>(cy * cols_ + cx));
   }
 }
 
