@@ -27,9 +27,14 @@ MatchVerdict match_event(const TrackerCore& core, const Event& e, std::vector<in
 }
 
 void ReferenceBackend::process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) {
+  // The filter first, over the whole microbatch (its verdicts depend only on
+  // the raw stream): a tight loop that keeps the filter's surface in cache
+  // and leaves the branchy commit loop below to the branch predictor.
+  passed_.resize(end - begin);
+  for (std::size_t i = begin; i < end; ++i) passed_[i - begin] = filter_.process(events[i]);
   for (std::size_t i = begin; i < end; ++i) {
     const Event e = events[i];
-    if (!filter_.process(e)) {
+    if (!passed_[i - begin]) {
       core.commit_rejected(e);
       continue;
     }

@@ -2,6 +2,7 @@
 // functions, event after event. Single-threaded, the oracle.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "reference/match_index.hpp"
@@ -25,6 +26,7 @@ class ReferenceBackend final : public Backend {
   SaeFilter filter_;
   MatchIndex index_;  // gives match_event's verdicts without scanning every object
   std::vector<int> cluster_matches_;
+  std::vector<std::uint8_t> passed_;  // filter verdicts of the current microbatch
 };
 
 }  // namespace pltrack
