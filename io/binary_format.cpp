@@ -51,22 +51,58 @@ class BinaryReader final : public FileReader {
     out.clear();
     while (out.size() < max_events) {
       if (pos_ == len_ && !refill()) break;
-      const unsigned char* r = buf_.data() + pos_;
-      const std::uint64_t w = get_le(r, 8);
-      const std::uint64_t record_offset = file_.offset() - (len_ - pos_);
-      pos_ += 8;
-      const Micros t = t_base_ + static_cast<Micros>(w & kBinaryMaxDt);
-      const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
-      const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
-      const auto p = static_cast<std::uint8_t>(w >> 63);
-      if (validator_.accept(t, x, y, [&] { return byte_at(record_offset); })) {
-        out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
-      }
+      decode(out, std::min((len_ - pos_) / 8, max_events - out.size()));
     }
     return !out.empty();
   }
 
  private:
+  // Decodes the next n records of the buffer into the batch's arrays. The
+  // usual event (inside the sensor, not back in time) is checked and stored
+  // here, with the validator's state in locals (EventValidator::passed);
+  // any other goes through validator_.accept(), which fails or drops it.
+  // Per event this saved a push_back on each of four arrays and the
+  // reloads that each byte store forced (a third of the reader's time).
+  void decode(EventBatch& out, std::size_t n) {
+    const std::size_t base = out.size();
+    out.t.resize(base + n);
+    out.x.resize(base + n);
+    out.y.resize(base + n);
+    out.p.resize(base + n);
+    Micros* ts = out.t.data() + base;
+    std::uint16_t* xs = out.x.data() + base;
+    std::uint16_t* ys = out.y.data() + base;
+    std::uint8_t* ps = out.p.data() + base;
+    const std::int64_t width = validator_.sensor().width, height = validator_.sensor().height;
+    const Micros t_base = t_base_;
+    Micros last = validator_.last_t();
+    std::size_t kept = 0;
+    const unsigned char* r = buf_.data() + pos_;
+    for (std::size_t k = 0; k < n; ++k, r += 8) {
+      const std::uint64_t w = get_le(r, 8);
+      const Micros t = t_base + static_cast<Micros>(w & kBinaryMaxDt);
+      const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
+      const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
+      if (!(x < width && y < height && t >= last)) {
+        validator_.passed(last);
+        const std::uint64_t record_offset = file_.offset() - (len_ - pos_) + 8 * k;
+        if (!validator_.accept(t, x, y, [&] { return byte_at(record_offset); })) continue;
+      }
+      last = t;
+      ts[kept] = t;
+      xs[kept] = static_cast<std::uint16_t>(x);
+      ys[kept] = static_cast<std::uint16_t>(y);
+      ps[kept] = static_cast<std::uint8_t>(w >> 63);
+      ++kept;
+    }
+    validator_.passed(last);
+    pos_ += 8 * n;
+    out.t.resize(base + kept);
+    out.x.resize(base + kept);
+    out.y.resize(base + kept);
+    out.p.resize(base + kept);
+  }
+
   bool refill() {
     const std::size_t got = file_.read(buf_.data(), buf_.size());
     if (got % 8 != 0) validator_.fail(byte_at(file_.offset() - got % 8), "truncated event record");

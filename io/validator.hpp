@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -48,6 +49,18 @@ class EventValidator {
     last_t_ = t;
     have_last_ = true;
     return true;
+  }
+
+  // For a decoder's fast loop over many events: an event with x, y inside
+  // the sensor and t >= last_t() is one accept() keeps, and its only trace
+  // in the validator is the last time, which passed(t) records. The loop
+  // keeps those events itself, calls passed(last kept t) before it asks
+  // accept() about any other event, and once more at its end; the result
+  // is that of accept() on every event.
+  Micros last_t() const { return have_last_ ? last_t_ : std::numeric_limits<Micros>::min(); }
+  void passed(Micros t) {
+    last_t_ = t;
+    have_last_ = true;
   }
 
   // An event the decoder cannot complete (no time base, no row, no vector
