@@ -14,6 +14,7 @@ struct BinRun {
 };
 
 inline std::int64_t bin_of(double s, double bin_px);
+inline std::int64_t floor_to_int(double q);  // floor(q), for q in the int64 range
 
 // The longest run of bins over the projections `s` (px along the line): a run
 // starts and ends with a non-empty bin and never holds more than `max_empty`
@@ -31,8 +32,9 @@ BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty,
 // floor(s / bin_px) without the libm call: truncation, one down for negative
 // non-integers. Equal to std::floor for every quotient an int64 holds (above
 // 2^53 every double is an integer, so the conversion back is exact).
-inline std::int64_t pltrack::bin_of(double s, double bin_px) {
-  const double q = s / bin_px;
+inline std::int64_t pltrack::floor_to_int(double q) {
   const auto i = static_cast<std::int64_t>(q);
   return q < static_cast<double>(i) ? i - 1 : i;
 }
+
+inline std::int64_t pltrack::bin_of(double s, double bin_px) { return floor_to_int(s / bin_px); }

@@ -105,8 +105,19 @@ void TrackerCore::check_clusters(Micros now) {
 // bins (bins_), and returns the longest run of bins.
 BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty) {
   const Point2 m = line_midpoint(l.geom, now);
-  bins_.clear();
-  for (const PointEvent& e : l.events) bins_.push_back(bin_of(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y), params_.bin_px));
+  bins_.resize(l.events.size());
+  std::int64_t* out = bins_.data();
+  const double bin = params_.bin_px, dx = l.fit.dx, dy = l.fit.dy;
+  int exponent = 0;
+  if (std::frexp(bin, &exponent) == 0.5) {
+    // A power of two (the default 2 px): s / bin == s * (1 / bin) exactly
+    // (1 / bin is exact, and both round the same real number once), and the
+    // multiplication saves the division per event of every check.
+    const double inv = 1.0 / bin;
+    for (const PointEvent& e : l.events) *out++ = floor_to_int((dx * (e.x - m.x) + dy * (e.y - m.y)) * inv);
+  } else {
+    for (const PointEvent& e : l.events) *out++ = bin_of(dx * (e.x - m.x) + dy * (e.y - m.y), bin);
+  }
   return longest_run_of_bins(bins_, max_empty, run_scratch_);
 }
 
