@@ -43,38 +43,10 @@ SaeFilter::SaeFilter(SensorSize size, const Params& params)
   if (!fits(fp_.refractory_same_us) || !fits(fp_.refractory_opposite_us) || !fits(fp_.max_age_us)) widen();
 }
 
-// The same tests as filter_verdict, on d = e.t - base and cells v = t - base:
-// e.t - t < r  <=>  d - v < r, and e.t - t <= max_age  <=>  v >= d - max_age.
-//
-// The usual 5 x 5 window inside the image takes no branch on the data: the
-// refractory tests fail for about 40 % of a flight's events in no pattern a
-// predictor can learn, and the mispredicted early exit cost more than the
-// window's loads it saved (75 -> 113 M events/s on the flight, same run).
-bool SaeFilter::verdict(std::size_t c, const Event& e, std::int32_t d) const {
-  const std::int32_t* same = plane(e.p);
-  const bool rested = (Micros{d} - same[c] >= fp_.refractory_same_us) &
-                      (Micros{d} - plane(1 - e.p)[c] >= fp_.refractory_opposite_us);
-  const auto oldest = static_cast<std::int32_t>(d - fp_.max_age_us);  // >= -kSpan: no overflow
-  const int need = fp_.min_count + (same[c] >= oldest ? 1 : 0);
-  const int r = fp_.radius;
-  if (r == 2 && e.x >= 2 && e.y >= 2 && e.x + 2 < size_.width && e.y + 2 < size_.height) {
-    return rested & (count_5x5(same + c - 2 * width_ - 2, oldest) >= need);
-  }
-  if (!rested) return false;
-  const int x0 = std::max(0, e.x - r), x1 = std::min(size_.width - 1, e.x + r);
-  const int y0 = std::max(0, e.y - r), y1 = std::min(size_.height - 1, e.y + r);
-  int count = 0;
-  for (int y = y0; y <= y1; ++y) {
-    const std::int32_t* row = same + static_cast<std::size_t>(y) * width_;
-    for (int x = x0; x <= x1; ++x) count += row[x] >= oldest ? 1 : 0;
-  }
-  return count >= need;
-}
-
 // Cells >= oldest among the 5 x 5 cells from `top_left` (rows width_ apart).
 // SSE2 (every x86-64) compares the first four cells of a row at once; the
 // portable loop gives the same count (and is left to auto-vectorisation).
-int SaeFilter::count_5x5(const std::int32_t* row, std::int32_t oldest) const {
+inline int SaeFilter::count_5x5(const std::int32_t* row, std::int32_t oldest) const {
   int count = 0;
 #ifdef __SSE2__
   // v >= oldest  <=>  v > oldest - 1 (oldest > -kSpan, so no overflow).
@@ -94,6 +66,34 @@ int SaeFilter::count_5x5(const std::int32_t* row, std::int32_t oldest) const {
   }
 #endif
   return count;
+}
+
+// The same tests as filter_verdict, on d = e.t - base and cells v = t - base:
+// e.t - t < r  <=>  d - v < r, and e.t - t <= max_age  <=>  v >= d - max_age.
+//
+// The usual 5 x 5 window inside the image takes no branch on the data: the
+// refractory tests fail for about 40 % of a flight's events in no pattern a
+// predictor can learn, and the mispredicted early exit cost more than the
+// window's loads it saved (BM_Filter on the flight: 74 -> 104 M events/s, same run).
+bool SaeFilter::verdict(std::size_t c, const Event& e, std::int32_t d) const {
+  const std::int32_t* same = plane(e.p);
+  const bool rested = (Micros{d} - same[c] >= fp_.refractory_same_us) &
+                      (Micros{d} - plane(1 - e.p)[c] >= fp_.refractory_opposite_us);
+  const auto oldest = static_cast<std::int32_t>(d - fp_.max_age_us);  // >= -kSpan: no overflow
+  const int need = fp_.min_count + (same[c] >= oldest ? 1 : 0);
+  const int r = fp_.radius;
+  if (r == 2 && e.x >= 2 && e.y >= 2 && e.x + 2 < size_.width && e.y + 2 < size_.height) {
+    return rested & (count_5x5(same + c - 2 * width_ - 2, oldest) >= need);
+  }
+  if (!rested) return false;
+  const int x0 = std::max(0, e.x - r), x1 = std::min(size_.width - 1, e.x + r);
+  const int y0 = std::max(0, e.y - r), y1 = std::min(size_.height - 1, e.y + r);
+  int count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    const std::int32_t* row = same + static_cast<std::size_t>(y) * width_;
+    for (int x = x0; x <= x1; ++x) count += row[x] >= oldest ? 1 : 0;
+  }
+  return count >= need;
 }
 
 bool SaeFilter::process_slow(const Event& e) {
