@@ -66,10 +66,18 @@ awk -F': ' '
 median_of() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 
 # One whole-process run: prints "wall_s cpu_s peak_rss_kb" (cpu: user + system).
+# From getrusage of the child: /usr/bin/time prints CPU seconds to 10 ms,
+# a tenth of an AprilTag run.
 one_run() {
-  local bin="$1" be="$2" in="$3"
-  /usr/bin/time -f '%e %U %S %M' -o "$work/time.txt" "$bin" track "$in" --backend "$be" --quiet >/dev/null
-  awk '{printf "%s %.2f %s\n", $1, $2 + $3, $4}' "$work/time.txt"
+  python3 - "$@" <<'PY'
+import resource, subprocess, sys, time
+start = time.monotonic()
+subprocess.run([sys.argv[1], "track", sys.argv[3], "--backend", sys.argv[2], "--quiet"],
+               stdout=subprocess.DEVNULL, check=True)
+wall = time.monotonic() - start
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(f"{wall:.3f} {r.ru_utime + r.ru_stime:.3f} {r.ru_maxrss}")
+PY
 }
 events_of() { "$pl" track "$1" --quiet --summary "$work/s.json" >/dev/null && grep -o '"events": [0-9]*' "$work/s.json" | head -1 | grep -o '[0-9]*$'; }
 
