@@ -231,7 +231,8 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
     rebuild(core);
   }
   if (e.t < from_ || e.t > to_) return match_event(core, e, matches);
-  sync(core);
+  // Most events create nothing: only look when something was appended.
+  if (core.lines().size() != line_geom_.size() || core.clusters().size() != cluster_geom_.size()) sync(core);
   ++indexed_queries_;
   const std::size_t cell = static_cast<std::size_t>(e.y / kCellPx) * cols_ + e.x / kCellPx;
   const double ex = e.x, ey = e.y;
