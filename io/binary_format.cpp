@@ -48,27 +48,36 @@ class BinaryReader final : public FileReader {
   }
 
   bool next_batch(EventBatch& out, std::size_t max_events) override {
-    out.clear();
-    while (out.size() < max_events) {
+    // The batch's arrays are overwritten from the start and cut to size at
+    // the end, so a batch reused with chunks of one size is never zeroed.
+    std::size_t filled = 0;
+    while (filled < max_events) {
       if (pos_ == len_ && !refill()) break;
-      decode(out, std::min((len_ - pos_) / 8, max_events - out.size()));
+      filled = decode(out, filled, std::min((len_ - pos_) / 8, max_events - filled));
     }
-    return !out.empty();
+    out.t.resize(filled);
+    out.x.resize(filled);
+    out.y.resize(filled);
+    out.p.resize(filled);
+    return filled > 0;
   }
 
  private:
-  // Decodes the next n records of the buffer into the batch's arrays. The
+  // Decodes the next n records of the buffer into the batch's arrays from
+  // index base on; returns base + the number kept. The
   // usual event (inside the sensor, not back in time) is checked and stored
   // here, with the validator's state in locals (EventValidator::passed);
   // any other goes through validator_.accept(), which fails or drops it.
   // Per event this saved a push_back on each of four arrays and the
   // reloads that each byte store forced (a third of the reader's time).
-  void decode(EventBatch& out, std::size_t n) {
-    const std::size_t base = out.size();
-    out.t.resize(base + n);
-    out.x.resize(base + n);
-    out.y.resize(base + n);
-    out.p.resize(base + n);
+  std::size_t decode(EventBatch& out, std::size_t base, std::size_t n) {
+    const auto grow = [&](auto& v) {
+      if (v.size() < base + n) v.resize(base + n);
+    };
+    grow(out.t);
+    grow(out.x);
+    grow(out.y);
+    grow(out.p);
     Micros* ts = out.t.data() + base;
     std::uint16_t* xs = out.x.data() + base;
     std::uint16_t* ys = out.y.data() + base;
@@ -97,10 +106,7 @@ class BinaryReader final : public FileReader {
     }
     validator_.passed(last);
     pos_ += 8 * n;
-    out.t.resize(base + kept);
-    out.x.resize(base + kept);
-    out.y.resize(base + kept);
-    out.p.resize(base + kept);
+    return base + kept;
   }
 
   bool refill() {
