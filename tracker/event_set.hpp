@@ -50,7 +50,12 @@ class EventSet {
     out.reserve(size() + other.size());
     std::merge(begin(), end(), other.begin(), other.end(), std::back_inserter(out),
                [](const PointEvent& a, const PointEvent& b) { return a.t < b.t; });
-    for (const PointEvent& e : other) moments_.add(e.x, e.y, e.t - origin_);
+    RunMoments added;
+    for (const PointEvent& e : other) {
+      added.add(e.x, e.y, e.t - origin_);
+      if (added.full()) flush_add(added);
+    }
+    moments_.add(added.sums());
     ev_ = std::move(out);
     head_ = 0;
   }
@@ -58,12 +63,15 @@ class EventSet {
   // Drops events with t < cutoff; returns how many.
   std::size_t drop_before(Micros cutoff) {
     std::size_t dropped = 0;
+    RunMoments gone;
     while (head_ < ev_.size() && ev_[head_].t < cutoff) {
       const PointEvent& e = ev_[head_];
-      moments_.remove(e.x, e.y, e.t - origin_);
+      gone.add(e.x, e.y, e.t - origin_);
+      if (gone.full()) flush_remove(gone);
       ++head_;
       ++dropped;
     }
+    moments_.remove(gone.sums());
     if (head_ > 64 && head_ * 2 > ev_.size()) compact();
     return dropped;
   }
@@ -95,6 +103,16 @@ class EventSet {
   }
 
  private:
+  // A run's sums before they could overflow (2^32 events: never in practice).
+  void flush_add(RunMoments& r) {
+    moments_.add(r.sums());
+    r = RunMoments();
+  }
+  void flush_remove(RunMoments& r) {
+    moments_.remove(r.sums());
+    r = RunMoments();
+  }
+
   void compact() {
     ev_.erase(ev_.begin(), ev_.begin() + static_cast<long>(head_));
     head_ = 0;

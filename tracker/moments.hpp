@@ -33,6 +33,19 @@ struct Moments {
     syt += o.syt;
     stt += o.stt;
   }
+  // Takes the sums of o out (o's events, if all of them are here).
+  void remove(const Moments& o) {
+    n -= o.n;
+    sx -= o.sx;
+    sy -= o.sy;
+    st -= o.st;
+    sxx -= o.sxx;
+    sxy -= o.sxy;
+    sxt -= o.sxt;
+    syy -= o.syy;
+    syt -= o.syt;
+    stt -= o.stt;
+  }
 
  private:
   // The same sums as with every term widened to 128 bits, for less work:
@@ -66,6 +79,51 @@ struct Moments {
       stt -= TT;
     }
   }
+};
+
+// The sums of a run of events of a set (int16 pixels, as PointEvent holds
+// them), for adding or removing the run at once. Integer sums are exact in
+// any grouping, so m.add(sums()) / m.remove(sums()) equal adding / removing
+// the events one by one. The sums of pixels and their products stay in 64
+// bits (each term is below 2^30 in size; the caller flushes before 2^32
+// terms), the sums with t in 128, so a term costs fewer instructions and no
+// read-modify-write of the set's own sums.
+class RunMoments {
+ public:
+  static constexpr std::int64_t kMaxTerms = std::int64_t{1} << 32;
+
+  void add(std::int16_t x, std::int16_t y, Micros dt) {
+    const std::int64_t X = x, Y = y;
+    ++n_;
+    sx_ += X;
+    sy_ += Y;
+    sxx_ += X * X;
+    sxy_ += X * Y;
+    syy_ += Y * Y;
+    st_ += dt;
+    sxt_ += Moments::Wide{X} * dt;
+    syt_ += Moments::Wide{Y} * dt;
+    stt_ += Moments::Wide{dt} * dt;
+  }
+  bool full() const { return n_ >= kMaxTerms; }
+  Moments sums() const {
+    Moments m;
+    m.n = n_;
+    m.sx = sx_;
+    m.sy = sy_;
+    m.st = st_;
+    m.sxx = sxx_;
+    m.sxy = sxy_;
+    m.sxt = sxt_;
+    m.syy = syy_;
+    m.syt = syt_;
+    m.stt = stt_;
+    return m;
+  }
+
+ private:
+  std::int64_t n_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0, syy_ = 0;
+  Moments::Wide st_ = 0, sxt_ = 0, syt_ = 0, stt_ = 0;
 };
 
 }  // namespace pltrack
