@@ -68,6 +68,12 @@ inline int SaeFilter::count_5x5(const std::int32_t* row, std::int32_t oldest) co
   return count;
 }
 
+// Both refractory tests (spec §3), without a branch.
+inline bool SaeFilter::rested(std::size_t c, const Event& e, std::int32_t d) const {
+  return (Micros{d} - plane(e.p)[c] >= fp_.refractory_same_us) &
+         (Micros{d} - plane(1 - e.p)[c] >= fp_.refractory_opposite_us);
+}
+
 // The same tests as filter_verdict, on d = e.t - base and cells v = t - base:
 // e.t - t < r  <=>  d - v < r, and e.t - t <= max_age  <=>  v >= d - max_age.
 //
@@ -76,16 +82,23 @@ inline int SaeFilter::count_5x5(const std::int32_t* row, std::int32_t oldest) co
 // predictor can learn, and the mispredicted early exit cost more than the
 // window's loads it saved (BM_Filter on the flight: 74 -> 104 M events/s, same run).
 bool SaeFilter::verdict(std::size_t c, const Event& e, std::int32_t d) const {
+  if (fp_.radius != 2 || e.x < 2 || e.y < 2 || e.x + 2 >= size_.width || e.y + 2 >= size_.height) {
+    return verdict_any(c, e, d);
+  }
   const std::int32_t* same = plane(e.p);
-  const bool rested = (Micros{d} - same[c] >= fp_.refractory_same_us) &
-                      (Micros{d} - plane(1 - e.p)[c] >= fp_.refractory_opposite_us);
   const auto oldest = static_cast<std::int32_t>(d - fp_.max_age_us);  // >= -kSpan: no overflow
   const int need = fp_.min_count + (same[c] >= oldest ? 1 : 0);
+  return rested(c, e, d) & (count_5x5(same + c - 2 * width_ - 2, oldest) >= need);
+}
+
+// Any window size, clipped at the image border (out of line, so that the
+// usual case above stays small).
+[[gnu::noinline]] bool SaeFilter::verdict_any(std::size_t c, const Event& e, std::int32_t d) const {
+  if (!rested(c, e, d)) return false;
+  const std::int32_t* same = plane(e.p);
+  const auto oldest = static_cast<std::int32_t>(d - fp_.max_age_us);
+  const int need = fp_.min_count + (same[c] >= oldest ? 1 : 0);
   const int r = fp_.radius;
-  if (r == 2 && e.x >= 2 && e.y >= 2 && e.x + 2 < size_.width && e.y + 2 < size_.height) {
-    return rested & (count_5x5(same + c - 2 * width_ - 2, oldest) >= need);
-  }
-  if (!rested) return false;
   const int x0 = std::max(0, e.x - r), x1 = std::min(size_.width - 1, e.x + r);
   const int y0 = std::max(0, e.y - r), y1 = std::min(size_.height - 1, e.y + r);
   int count = 0;

@@ -59,6 +59,8 @@ class SaeFilter {
   std::int32_t* plane(int p) { return cells_.data() + static_cast<std::size_t>(p) * plane_size_; }
   const std::int32_t* plane(int p) const { return cells_.data() + static_cast<std::size_t>(p) * plane_size_; }
   bool verdict(std::size_t centre, const Event& e, std::int32_t d) const;
+  bool verdict_any(std::size_t centre, const Event& e, std::int32_t d) const;
+  bool rested(std::size_t centre, const Event& e, std::int32_t d) const;
   int count_5x5(const std::int32_t* top_left, std::int32_t oldest) const;
   bool process_slow(const Event& e);
   void rebase(Micros new_base);
