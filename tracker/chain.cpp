@@ -7,11 +7,13 @@
 namespace pltrack {
 namespace {
 
+// Without a branch per cell: a chain holds few cells (chain_max_events, 10
+// by default) and a candidate is nearly never among them, so the early exit
+// only cost mispredictions.
 bool in_chain(const std::vector<ChainCell>& chain, int x, int y) {
-  for (const ChainCell& c : chain) {
-    if (c.x == x && c.y == y) return true;
-  }
-  return false;
+  bool found = false;
+  for (const ChainCell& c : chain) found |= (c.x == x) & (c.y == y);
+  return found;
 }
 
 int direction_index(int dx, int dy) {
@@ -26,7 +28,14 @@ int direction_index(int dx, int dy) {
 void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::vector<ChainCell>& chain) {
   chain.clear();
   chain.push_back({e.x, e.y, e.t});
-  const int p = e.p;
+  // u.at_or_never(e.p, x, y), with one unsigned compare per axis.
+  const Micros* plane = u.plane(e.p);
+  const auto w = static_cast<unsigned>(u.size().width), h = static_cast<unsigned>(u.size().height);
+  auto at = [&](int x, int y) {
+    return static_cast<unsigned>(x) < w && static_cast<unsigned>(y) < h
+               ? plane[static_cast<std::size_t>(y) * w + static_cast<unsigned>(x)]
+               : kNever;
+  };
   auto fresh = [&](Micros cell_t) { return e.t - cell_t <= cp.max_age_us; };
 
   // Step 1: the newest fresh cell of the 3 x 3 window (ties: lowest y, then
@@ -36,7 +45,7 @@ void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::ve
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
-      const Micros t = u.at_or_never(p, e.x + dx, e.y + dy);
+      const Micros t = at(e.x + dx, e.y + dy);
       if (fresh(t) && (!found || t > best.t)) {
         best = {e.x + dx, e.y + dy, t};
         found = true;
@@ -58,7 +67,7 @@ void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::ve
       for (const int j : order) {
         const int qx = cur.x + scale * kDirX[j];
         const int qy = cur.y + scale * kDirY[j];
-        const Micros t = u.at_or_never(p, qx, qy);
+        const Micros t = at(qx, qy);
         if (!fresh(t) || in_chain(chain, qx, qy)) continue;
         if (pick_dir < 0 || t > pick.t) {
           pick = {qx, qy, t};
