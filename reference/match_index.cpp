@@ -197,9 +197,11 @@ void MatchIndex::rebuild(const TrackerCore& core) {
   clusters_.cells.clear();
   clusters_.cells_end.clear();
   const double max_cluster_distance = core.params().cluster_add_distance_px;
+  cluster_band_.clear();
   for (const Cluster& c : core.clusters()) {
     cluster_geom_.push_back(c.geom);
-    if (c.alive) cells_of(cluster_box(c.geom), cluster_band(c.geom, max_cluster_distance), clusters_.cells);
+    cluster_band_.push_back(cluster_band(c.geom, max_cluster_distance));
+    if (c.alive) cells_of(cluster_box(c.geom), cluster_band_.back(), clusters_.cells);
     clusters_.cells_end.push_back(static_cast<std::uint32_t>(clusters_.cells.size()));
   }
   fill(clusters_);
@@ -216,9 +218,9 @@ void MatchIndex::sync(const TrackerCore& core) {
   const auto& clusters = core.clusters();
   for (std::size_t i = cluster_geom_.size(); i < clusters.size(); ++i) {
     cluster_geom_.push_back(clusters[i].geom);
+    cluster_band_.push_back(cluster_band(clusters[i].geom, core.params().cluster_add_distance_px));
     if (!clusters[i].alive) continue;
-    add(clusters_, static_cast<int>(i), cluster_box(clusters[i].geom),
-        cluster_band(clusters[i].geom, core.params().cluster_add_distance_px));
+    add(clusters_, static_cast<int>(i), cluster_box(clusters[i].geom), cluster_band_.back());
   }
 }
 
@@ -238,36 +240,53 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
   const double ex = e.x, ey = e.y;
 
   // The same walk as match_event over an ascending superset of the matches:
-  // the cell's gridded objects, then those appended since the rebuild.
+  // the cell's gridded objects, then those appended since the rebuild. The
+  // band pre-test runs first over all of them without a branch per object
+  // (crowded cells hold dozens, and each outcome is unpredictable: the
+  // mispredictions cost more than the tests), and the rule functions decide
+  // the few that pass, in the same ascending order.
+  //
+  // in_band(layer, bands) leaves in candidates_ [0, n) the objects of the
+  // cell whose band holds u . e (false for NaN, as the test it replaces)
+  // and returns n; candidates_ only grows, so it is never zeroed.
+  auto in_band = [&](const Layer& layer, const std::vector<Band>& bands) {
+    const std::vector<int>& added = layer.added[cell];
+    const std::size_t gridded = layer.start[cell + 1] - layer.start[cell];
+    if (candidates_.size() < gridded + added.size()) candidates_.resize(gridded + added.size());
+    int* out = candidates_.data();
+    std::size_t n = 0;
+    auto test = [&](const int i) {
+      const Band& b = bands[static_cast<std::size_t>(i)];
+      const double s = b.ux * ex + b.uy * ey;
+      out[n] = i;
+      n += (s >= b.lo) & (s <= b.hi);
+    };
+    const int* items = layer.items.data() + layer.start[cell];
+    for (std::size_t k = 0; k < gridded; ++k) test(items[k]);
+    for (const int i : added) test(i);
+    return n;
+  };
   MatchVerdict v;
   const double max_line_distance = core.params().line_add_distance_px;
-  auto line = [&](int i) {
-    const auto u = static_cast<std::size_t>(i);
-    const Band& band = line_band_[u];
-    const double s = band.ux * ex + band.uy * ey;
-    if (!(s >= band.lo && s <= band.hi)) return false;  // outside the band (or NaN): no match
-    if (!line_matches(line_geom_[u], ex, ey, e.t, max_line_distance)) return false;
+  const std::size_t n_lines = in_band(lines_, line_band_);
+  for (std::size_t k = 0; k < n_lines; ++k) {
+    const int i = candidates_[k];
+    if (!line_matches(line_geom_[static_cast<std::size_t>(i)], ex, ey, e.t, max_line_distance)) continue;
     if (++v.line_matches == 1) v.line = i;
-    return v.line_matches == 2;
-  };
-  for (std::uint32_t k = lines_.start[cell]; k < lines_.start[cell + 1]; ++k) {
-    if (line(lines_.items[k])) return v;
-  }
-  for (const int i : lines_.added[cell]) {
-    if (line(i)) return v;
+    if (v.line_matches == 2) return v;
   }
   if (v.line_matches == 1) return v;
 
   matches.clear();
   const double max_cluster_distance = core.params().cluster_add_distance_px;
   const auto& clusters = core.clusters();
+  const std::size_t n_clusters = in_band(clusters_, cluster_band_);
   // The geometry first (compact), then liveness: both must hold.
-  auto cluster = [&](int i) {
+  for (std::size_t k = 0; k < n_clusters; ++k) {
+    const int i = candidates_[k];
     const auto u = static_cast<std::size_t>(i);
     if (cluster_matches(cluster_geom_[u], ex, ey, max_cluster_distance) && clusters[u].alive) matches.push_back(i);
-  };
-  for (std::uint32_t k = clusters_.start[cell]; k < clusters_.start[cell + 1]; ++k) cluster(clusters_.items[k]);
-  for (const int i : clusters_.added[cell]) cluster(i);
+  }
   v.clusters = matches.data();
   v.n_clusters = static_cast<int>(matches.size());
   return v;

@@ -75,6 +75,8 @@ class MatchIndex {
   std::vector<LineGeom> line_geom_;
   std::vector<Band> line_band_;
   std::vector<ClusterGeom> cluster_geom_;
+  std::vector<Band> cluster_band_;  // |k . (e - c)| < cluster_add_distance only inside it
+  std::vector<int> candidates_;     // scratch of match(): the cell's objects whose band holds the event
   Layer lines_, clusters_;
   std::uint64_t indexed_queries_ = 0;
 };
