@@ -114,5 +114,51 @@ TEST(BinaryReader, CorruptFiles) {
   check("back.bin", back, {"byte 32", "goes backwards"});
 }
 
+// The reader keeps valid events in a fast loop and hands any other to the
+// validator: invalid events scattered over several read buffers and
+// batches must give the validator's result event by event (kept events,
+// drop counts, and without drop_invalid the error at the first bad record).
+TEST(BinaryReader, InvalidEventsAmongManyGiveTheValidatorsResult) {
+  TempDir d;
+  std::string file = binary_header(346, 260, 0, 1000);
+  std::vector<Event> want;
+  std::uint64_t outside = 0, backwards = 0, first_bad = 0;
+  Micros t = 0, last_kept = -1;
+  const int n = 200000;  // three read buffers of 64 Ki records
+  for (int i = 0; i < n; ++i) {
+    t += i % 3;
+    std::uint64_t dt = static_cast<std::uint64_t>(t);
+    std::uint64_t x = static_cast<std::uint64_t>(i % 346), y = static_cast<std::uint64_t>(i / 346 % 260);
+    if (i % 1009 == 500) x = 346 + i % 7;            // outside, right of the sensor
+    if (i % 1013 == 700) y = 260 + i % 5;            // outside, below it
+    if (i % 997 == 300 && t > 5) dt = static_cast<std::uint64_t>(t - 5);  // back in time
+    sample::put_le(file, dt | (x << 40) | (y << 52) | (std::uint64_t{static_cast<unsigned>(i) & 1} << 63), 8);
+    const Micros et = 1000 + static_cast<Micros>(dt);
+    const bool in = x < 346 && y < 260;
+    const bool ordered = last_kept < 0 || et >= last_kept;
+    if (in && ordered) {
+      want.push_back(Event{et, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y),
+                           static_cast<std::uint8_t>(i & 1)});
+      last_kept = et;
+    } else {
+      if (first_bad == 0) first_bad = io::kBinaryHeaderBytes + 8 * static_cast<std::uint64_t>(i);
+      ++(in ? backwards : outside);
+    }
+  }
+  ASSERT_GT(outside, 100u);
+  ASSERT_GT(backwards, 100u);
+  write_bytes(d.file("mixed.bin"), file);
+  io::ReaderOptions o;
+  o.drop_invalid = true;
+  for (const std::size_t batch : {std::size_t{1000}, kDefaultReadChunk, std::size_t{1} << 20}) {
+    const ReadResult r = read_all(d.file("mixed.bin"), o, batch);
+    EXPECT_EQ(r.counts.dropped_outside, outside) << batch;
+    EXPECT_EQ(r.counts.dropped_backwards, backwards) << batch;
+    ASSERT_EQ(r.events.size(), want.size()) << batch;
+    EXPECT_TRUE(r.events == want) << batch;
+  }
+  expect_read_error(d.file("mixed.bin"), {"byte " + std::to_string(first_bad) + ":"});
+}
+
 }  // namespace
 }  // namespace pltrack::test

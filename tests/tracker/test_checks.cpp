@@ -2,7 +2,11 @@
 // initialization, trimming, merging, IDs, and every deletion rule.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "core_fixture.hpp"
+#include "tracker/event_set.hpp"
 #include "tracker/runs.hpp"
 
 namespace pltrack {
@@ -40,6 +44,64 @@ TEST(Runs, OneEmptyBinIsBridgedTwoAreNot) {
   EXPECT_EQ(r.first, 0);
   EXPECT_EQ(r.bins(), 1);
   EXPECT_EQ(longest_run({}, 2.0, 1, scratch).bins(), 0);
+}
+
+// The checks bin a power-of-two bin_px (the default 2 px) by multiplying
+// with its inverse: for every projection that must be floor(s / bin).
+TEST(Runs, PowerOfTwoBinsByMultiplicationAreFloorOfTheQuotient) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> wide(-1e6, 1e6);
+  for (const double bin : {0.125, 0.5, 1.0, 2.0, 4.0, 1024.0}) {
+    const double inv = 1.0 / bin;
+    std::uint64_t mismatches = 0;
+    for (int i = 0; i < 200000; ++i) {
+      double s = wide(rng);
+      if (i % 4 == 1) s = std::round(s) * bin;                  // quotient an integer
+      if (i % 4 == 2) s = std::nextafter(std::round(s) * bin, 0.0);  // just below one
+      if (i % 4 == 3) s = s * 1e-9;                              // tiny, both signs
+      mismatches += floor_to_int(s * inv) != static_cast<std::int64_t>(std::floor(s / bin));
+      mismatches += bin_of(s, bin) != static_cast<std::int64_t>(std::floor(s / bin));
+    }
+    EXPECT_EQ(mismatches, 0u) << "bin " << bin;
+  }
+}
+
+// Moments of events dropped or merged as a run (RunMoments) are the sums of
+// the events one by one: every fit sees the same integers.
+TEST(EventSetMoments, RunsDroppedOrMergedAtOnceGiveTheSumsOfOneByOne) {
+  std::mt19937_64 rng(11);
+  auto random_events = [&](int n, Micros t0) {
+    std::vector<PointEvent> v;
+    Micros t = t0;
+    for (int i = 0; i < n; ++i) {
+      t += static_cast<Micros>(rng() % 50);
+      v.push_back({t, static_cast<std::int16_t>(static_cast<int>(rng() % 65536) - 32768),
+                   static_cast<std::int16_t>(static_cast<int>(rng() % 65536) - 32768)});
+    }
+    return v;
+  };
+  auto one_by_one = [](const EventSet& s) {
+    Moments m;
+    for (const PointEvent& e : s) m.add(e.x, e.y, e.t - s.origin());
+    return m;
+  };
+  auto same = [](const Moments& a, const Moments& b) {
+    return a.n == b.n && a.sx == b.sx && a.sy == b.sy && a.st == b.st && a.sxx == b.sxx && a.sxy == b.sxy &&
+           a.sxt == b.sxt && a.syy == b.syy && a.syt == b.syt && a.stt == b.stt;
+  };
+  EventSet a(-123456789);
+  for (const PointEvent& e : random_events(5000, 1'000'000)) a.push_back(e);
+  EventSet b(42);
+  for (const PointEvent& e : random_events(3000, 1'020'000)) b.push_back(e);
+  a.drop_before(1'030'000);
+  EXPECT_TRUE(same(a.moments(), one_by_one(a)));
+  a.merge_from(b);
+  EXPECT_TRUE(same(a.moments(), one_by_one(a)));
+  a.drop_before(a.begin()[a.size() / 2].t);
+  EXPECT_TRUE(same(a.moments(), one_by_one(a)));
+  a.drop_before(a.newest_t() + 1);
+  EXPECT_EQ(a.moments().n, 0);
+  EXPECT_TRUE(same(a.moments(), Moments{}));
 }
 
 using Initialization = CoreTest;

@@ -106,12 +106,14 @@ struct StreamCase {
   Micros big_gap;        // added now and then: moves the base
   bool step_back;        // one event goes back in time mid-stream
   Micros max_age_us;     // neighbourhood age
+  int window = 5;        // neighbourhood_size (5: the branch-free 5 x 5 path inside the image)
 };
 
 void expect_same_as_definition(const StreamCase& c, std::uint32_t seed) {
   const SensorSize s{23, 17};
   Params params;
   params.neighbourhood_max_age_us = c.max_age_us;
+  params.neighbourhood_size = c.window;
   params.neighbourhood_min_count = 2;
   params.refractory_same_us = 300;
   params.refractory_opposite_us = 100;
@@ -149,6 +151,8 @@ TEST(SaeFilter, CompactSurfaceGivesTheDefinitionsVerdicts) {
       {"gaps beyond the span", 3 * SaeFilter::kSpan, false, 2000},
       {"back in time", SaeFilter::kSpan / 3, true, 2000},
       {"age beyond the span", SaeFilter::kSpan / 3, false, SaeFilter::kSpan + 5},
+      {"3 x 3 window", SaeFilter::kSpan / 3, false, 2000, 3},
+      {"7 x 7 window", SaeFilter::kSpan / 3, false, 2000, 7},
   };
   for (const StreamCase& c : cases) {
     for (std::uint32_t seed = 1; seed <= 3; ++seed) expect_same_as_definition(c, seed);
