@@ -66,17 +66,19 @@ awk -F': ' '
 median_of() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 
 # One whole-process run: prints "wall_s cpu_s peak_rss_kb" (cpu: user + system).
-# From getrusage of the child: /usr/bin/time prints CPU seconds to 10 ms,
-# a tenth of an AprilTag run.
+# CPU time from getrusage (/usr/bin/time prints it to 10 ms, a tenth of an
+# AprilTag run); peak RSS from /usr/bin/time, whose small image is what a
+# forked child starts from (a Python parent's would count in the child's).
 one_run() {
-  python3 - "$@" <<'PY'
+  python3 - "$work/rss.txt" "$@" <<'PY'
 import resource, subprocess, sys, time
+rss_file, binary, backend, events = sys.argv[1:5]
 start = time.monotonic()
-subprocess.run([sys.argv[1], "track", sys.argv[3], "--backend", sys.argv[2], "--quiet"],
+subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss_file, binary, "track", events, "--backend", backend, "--quiet"],
                stdout=subprocess.DEVNULL, check=True)
 wall = time.monotonic() - start
 r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print(f"{wall:.3f} {r.ru_utime + r.ru_stime:.3f} {r.ru_maxrss}")
+print(f"{wall:.3f} {r.ru_utime + r.ru_stime:.3f} {open(rss_file).read().split()[-1]}")
 PY
 }
 events_of() { "$pl" track "$1" --quiet --summary "$work/s.json" >/dev/null && grep -o '"events": [0-9]*' "$work/s.json" | head -1 | grep -o '[0-9]*$'; }
