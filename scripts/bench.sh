@@ -85,27 +85,47 @@ events_of() { "$pl" track "$1" --quiet --summary "$work/s.json" >/dev/null && gr
 
 # whole[key]="Mev/s by cpu time, median cpu s, median wall s, max rss kB, events"
 declare -A whole
-measure() {  # measure KEY BIN BACKEND INPUT
-  local walls=() cpus=() rss=0 w c r n
-  n=$(events_of "$4")
-  for _ in $(seq "$runs"); do
-    read -r w c r < <(one_run "$2" "$3" "$4")
-    walls+=("$w")
-    cpus+=("$c")
-    [ "$r" -gt "$rss" ] && rss=$r
+# measure BACKEND INPUT KEY BIN [KEY BIN]: the builds' runs alternate run by
+# run, so that both see the same machine load (this VM's other jobs change
+# a run's CPU time by up to 2x within minutes: blocks of runs per build
+# compared different loads).
+measure() {
+  local be="$1" in="$2" n k w c r
+  shift 2
+  n=$(events_of "$in")
+  local -A walls cpus rss
+  local keys=() bins=()
+  while [ $# -gt 0 ]; do
+    keys+=("$1")
+    bins+=("$2")
+    shift 2
   done
-  w=$(median_of "${walls[@]}")
-  c=$(median_of "${cpus[@]}")
-  whole[$1]="$(awk -v n="$n" -v c="$c" 'BEGIN {printf "%.2f", (c > 0) ? n / c / 1e6 : 0}') $c $w $rss $n"
+  for _ in $(seq "$runs"); do
+    for k in "${!keys[@]}"; do
+      read -r w c r < <(one_run "${bins[$k]}" "$be" "$in")
+      walls[$k]="${walls[$k]:-} $w"
+      cpus[$k]="${cpus[$k]:-} $c"
+      [ "$r" -gt "${rss[$k]:-0}" ] && rss[$k]=$r
+    done
+  done
+  for k in "${!keys[@]}"; do
+    # shellcheck disable=SC2086  # the lists split into their numbers
+    w=$(median_of ${walls[$k]})
+    # shellcheck disable=SC2086
+    c=$(median_of ${cpus[$k]})
+    whole[${keys[$k]}]="$(awk -v n="$n" -v c="$c" 'BEGIN {printf "%.2f", (c > 0) ? n / c / 1e6 : 0}') $c $w ${rss[$k]} $n"
+  done
 }
 for in in "${inputs[@]}"; do
   for be in "${backends[@]}"; do
-    # Interleaved with the baseline so that both see the same machine load.
-    measure "new $be $in" "$pl" "$be" "$in"
-    if [ -n "$baseline" ]; then measure "old $be $in" "$baseline/pltrack" "$be" "$in"; fi
+    if [ -n "$baseline" ]; then
+      measure "$be" "$in" "new $be $in" "$pl" "old $be $in" "$baseline/pltrack"
+    else
+      measure "$be" "$in" "new $be $in" "$pl"
+    fi
   done
 done
-measure "rss6" "$pl" reference "$work/flight-6s.bin"
+measure reference "$work/flight-6s.bin" rss6 "$pl"
 read -r _ _ _ rss6 _ <<<"${whole[rss6]}"
 read -r _ _ _ rss60 _ <<<"${whole[new reference $work/flight-60s.bin]}"
 rss_ratio=$(awk -v a="$rss60" -v b="$rss6" 'BEGIN {printf "%.2f", a / b}')
