@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pltrack {
 namespace {
@@ -92,10 +93,20 @@ void MatchGrid::build(const TrackerCore& core, Micros t0, Micros t1) {
   t1_ = t1;
   const auto& lines = core.lines();
   lines_.clear();
+  bands_.clear();
   hits_.clear();
+  constexpr double inf = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < lines.size(); ++j) {
     lines_.push_back(lines[j].geom);
-    if (lines[j].geom.matchable) cover(line_region(lines[j].geom), static_cast<std::int32_t>(j), hits_);
+    Band band{0, 0, -inf, inf};
+    if (lines[j].geom.matchable) {
+      const Region r = line_region(lines[j].geom);
+      // The slab holds every match by the margins of line_region (the same
+      // argument as for the cells), so the pre-test changes no verdict.
+      if (!r.everywhere) band = {r.ux, r.uy, r.lo, r.hi};
+      cover(r, static_cast<std::int32_t>(j), hits_);
+    }
+    bands_.push_back(band);
   }
   index(hits_, line_cells_);
   const auto& clusters = core.clusters();
@@ -126,6 +137,9 @@ SnapVerdict MatchGrid::match(const Event& e) const {
   const std::size_t cell = cell_of(e);
   for (std::uint32_t k = line_cells_.begin[cell]; k < line_cells_.begin[cell + 1]; ++k) {
     const int j = line_cells_.items[k];
+    const Band& b = bands_[static_cast<std::size_t>(j)];
+    const double s = b.ux * ex + b.uy * ey;
+    if (!(s >= b.lo && s <= b.hi)) continue;
     if (!line_matches(lines_[static_cast<std::size_t>(j)], ex, ey, e.t, line_distance_)) continue;
     if (++v.line_matches == 1) v.line = j;
     if (v.line_matches == 2) return v;

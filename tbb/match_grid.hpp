@@ -54,6 +54,11 @@ class MatchGrid {
     double ux, uy, lo, hi;
     bool everywhere;
   };
+  // The slab of a line's region, tested before line_matches (no division):
+  // it rejects most candidates of a cell. Everywhere: 0 . p = 0 in (-inf, inf).
+  struct Band {
+    double ux, uy, lo, hi;
+  };
   struct Hit {
     std::uint32_t cell;
     std::int32_t object;
@@ -78,6 +83,7 @@ class MatchGrid {
   int cell_px_, grid_w_, grid_h_;
   Micros t0_ = 0, t1_ = -1;
   std::vector<LineGeom> lines_;
+  std::vector<Band> bands_;  // by line
   std::vector<ClusterGeom> clusters_;
   Cells line_cells_, cluster_cells_;
   std::vector<Hit> hits_;

@@ -1,6 +1,9 @@
 #include "tbb/tbb_backend.hpp"
 
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
@@ -47,10 +50,14 @@ TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions
                                                              static_cast<std::size_t>(threads_))
                 : std::nullopt),
       arena_(threads_),
-      filter_(sensor, params, options.tile_px),
       grid_(sensor, params, options.cell_px) {
   params_.validate();
   if (options_.chunk == 0) throw std::invalid_argument("TbbBackend: chunk must be >= 1");
+  if (threads_ >= options_.tile_filter_min_threads) {
+    tiles_.emplace(sensor, params, options.tile_px);
+  } else {
+    sae_.emplace(sensor, params);
+  }
 }
 
 TbbBackend::~TbbBackend() = default;
@@ -67,13 +74,39 @@ void TbbBackend::prepare(const EventBatch& events) {
 }
 
 void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass) {
+  if (sae_) {  // one pass on this thread (in the pipeline: a stage of its own)
+    const std::size_t n = events.size();
+    pass.resize(n);
+    for (std::size_t i = 0; i < n; ++i) pass[i] = sae_->process(events[i]) ? 1 : 0;
+    return;
+  }
   const auto run = [&] {  // may run on another thread of the arena
     handoff::begin_task();
-    filter_.run(events, pass);
+    tiles_->run(events, pass);
     handoff::end_task();
   };
   handoff::publish();
   arena_.execute(run);
+  handoff::joined();
+}
+
+void TbbBackend::Loop::run(std::size_t n, const Body& body) {
+  // Isolated: a thread waiting here takes only these iterations, never
+  // another pipeline stage's work, which would hold up the ticks.
+  const auto range = [&](const oneapi::tbb::blocked_range<std::size_t>& r) {
+    handoff::begin_task();
+    body(oneapi::tbb::this_task_arena::current_thread_index(), r.begin(), r.end());
+    handoff::end_task();
+  };
+  const auto all = [&] {
+    handoff::begin_task();
+    oneapi::tbb::this_task_arena::isolate(
+        [&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, 1), range); });
+    handoff::joined();
+    handoff::end_task();
+  };
+  handoff::publish();
+  owner_.arena_.execute(all);
   handoff::joined();
 }
 
@@ -176,12 +209,18 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     throw std::logic_error("TbbBackend: a microbatch crosses a refit tick");
   }
   const std::size_t n = end - begin;
-  const std::size_t nchunks = (n + options_.chunk - 1) / options_.chunk;
+  // About 4 chunks per thread, so that workers can match ahead of the
+  // committer also in the short microbatches of a sparse scene.
+  const std::size_t size =
+      threads_ == 1 ? options_.chunk
+                    : std::clamp<std::size_t>(n / (4 * static_cast<std::size_t>(threads_)),
+                                              std::min(options_.min_chunk, options_.chunk), options_.chunk);
+  const std::size_t nchunks = (n + size - 1) / size;
   while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());
   for (std::size_t j = 0; j < nchunks; ++j) {
     Chunk& c = *chunks_[j];
-    c.begin = begin + j * options_.chunk;
-    c.end = std::min(end, c.begin + options_.chunk);
+    c.begin = begin + j * size;
+    c.end = std::min(end, c.begin + size);
     c.verdicts.resize(c.end - c.begin);  // here, never by a worker: the committer reads it meanwhile
     c.claimed.store(false, std::memory_order_relaxed);
     c.overtaken.store(false, std::memory_order_relaxed);
@@ -205,22 +244,33 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     handoff::end_task();
   };
   const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
+  const auto commit_all = [&] {
+    for (std::size_t j = 0; j < nchunks; ++j) {
+      Chunk& c = *chunks_[j];
+      commit_chunk(ev, c, !claim(c), core);
+    }
+  };
+  if (helpers == 0) {  // one thread, or one chunk: nothing to hand over, no task to start
+    commit_all();
+    return;
+  }
   const auto match_and_commit = [&] {
     handoff::begin_task();
-    oneapi::tbb::task_group tasks;
-    for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
-    try {
-      for (std::size_t j = 0; j < nchunks; ++j) {
-        Chunk& c = *chunks_[j];
-        commit_chunk(ev, c, !claim(c), core);
+    // Isolated: while it waits for the helpers, this thread takes no other
+    // work (a pipeline stage) that would hold up the commit.
+    oneapi::tbb::this_task_arena::isolate([&] {
+      oneapi::tbb::task_group tasks;
+      for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
+      try {
+        commit_all();
+      } catch (...) {
+        stop.store(true);
+        tasks.wait();
+        throw;
       }
-    } catch (...) {
-      stop.store(true);
+      stop.store(true, std::memory_order_relaxed);  // workers still looking for chunks: none is left
       tasks.wait();
-      throw;
-    }
-    stop.store(true, std::memory_order_relaxed);  // workers still looking for chunks: none is left
-    tasks.wait();
+    });
     handoff::joined();
     handoff::end_task();
   };
@@ -232,7 +282,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
 std::vector<BackendFigure> TbbBackend::figures() const {
   // Only figures that do not depend on the schedule.
   return {{"tbb_threads", static_cast<std::int64_t>(threads_)},
-          {"tbb_filter_tiles", static_cast<std::int64_t>(filter_.tiles())},
+          {"tbb_filter_tiles", static_cast<std::int64_t>(tiles_ ? tiles_->tiles() : 0)},
           {"tbb_grid_builds", counters_.grid_builds},
           {"tbb_match_chunks", counters_.match_chunks},
           {"tbb_new_object_tests", counters_.new_object_tests}};

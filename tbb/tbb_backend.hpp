@@ -20,17 +20,28 @@
 #include "tbb/match_grid.hpp"
 #include "tbb/tile_filter.hpp"
 #include "tracker/backend.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack {
 
 struct TbbOptions {
   int threads = 0;            // task arena size; 0: every hardware thread
+  // The filter runs on tiles in parallel (TileFilter) with at least this
+  // many threads, else as one SaeFilter pass over each batch (about a
+  // third of the tiles' CPU time; the pipeline overlaps it with tracking).
+  int tile_filter_min_threads = 8;
   int tile_px = 32;           // filter tiles
   int cell_px = 16;           // match grid cells
-  std::size_t chunk = 1024;   // events per match task
+  // Events per match task: a microbatch is cut into about 4 chunks per
+  // thread, each of min_chunk .. chunk events (chunk alone if smaller).
+  std::size_t chunk = 1024;
+  std::size_t min_chunk = 64;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
+  // The ticks' per-line work goes to the arena from this much work on
+  // (ParallelLoop::min_work; 0: always).
+  std::uint64_t loop_min_work = 8192;
 };
 
 struct TbbCounters {
@@ -49,6 +60,9 @@ class TbbBackend final : public Backend {
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
   std::vector<BackendFigure> figures() const override;
+  // The ticks' per-line work runs on the arena too (parallel_for, isolated).
+  ParallelLoop* parallel_loop() override { return &loop_; }
+  bool tiled_filter() const { return tiles_.has_value(); }
 
   int threads() const { return threads_; }
   oneapi::tbb::task_arena& arena() { return arena_; }
@@ -63,6 +77,16 @@ class TbbBackend final : public Backend {
 
  private:
   struct Chunk;
+  class Loop final : public ParallelLoop {
+   public:
+    explicit Loop(TbbBackend& owner) : owner_(owner) {}
+    int slots() const override { return owner_.threads_; }
+    std::uint64_t min_work() const override { return owner_.options_.loop_min_work; }
+    void run(std::size_t n, const Body& body) override;
+
+   private:
+    TbbBackend& owner_;
+  };
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
   // by_worker: a worker claimed the chunk (its published verdicts are used).
@@ -76,7 +100,9 @@ class TbbBackend final : public Backend {
   // worker pool must grow to fill the arena.
   std::optional<oneapi::tbb::global_control> pool_;
   oneapi::tbb::task_arena arena_;
-  TileFilter filter_;
+  std::optional<TileFilter> tiles_;  // with tile_filter_min_threads or more
+  std::optional<SaeFilter> sae_;     // else
+  Loop loop_{*this};
   MatchGrid grid_;
   bool have_grid_ = false;
   std::uint64_t grid_epoch_ = 0;

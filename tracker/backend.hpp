@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/events.hpp"
+#include "tracker/parallel_loop.hpp"
 #include "tracker/tracker_core.hpp"
 
 namespace pltrack {
@@ -32,6 +33,10 @@ class Backend {
   virtual void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) = 0;
   // Backend-specific figures for the summary, in the order to report them.
   virtual std::vector<BackendFigure> figures() const { return {}; }
+  // Where the tracker core runs the per-line parts of its ticks
+  // (TrackerCore::set_parallel_loop); nullptr: on the calling thread. Called
+  // once, when the Tracker is built; the loop must outlive the backend's use.
+  virtual ParallelLoop* parallel_loop() { return nullptr; }
 };
 
 }  // namespace pltrack

@@ -14,7 +14,33 @@ namespace {
 
 Micros floor_div(Micros a, Micros b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
 
+// each_line's work of a plane fit, in events visited (ParallelLoop::min_work).
+constexpr std::uint64_t kFitWork = 512;
+
+std::uint64_t events_of(const std::vector<Line>& lines) {
+  std::uint64_t n = 0;
+  for (const Line& l : lines) n += l.events.size();
+  return n;
+}
+
 }  // namespace
+
+void TrackerCore::set_parallel_loop(ParallelLoop* loop) {
+  loop_ = loop;
+  line_scratch_.resize(static_cast<std::size_t>(loop != nullptr ? std::max(1, loop->slots()) : 1));
+}
+
+void TrackerCore::each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body) {
+  const std::size_t n = lines_.size();
+  if (loop_ == nullptr || n < 2 || work < loop_->min_work()) {
+    for (std::size_t i = 0; i < n; ++i) body(line_scratch_[0], i);
+    return;
+  }
+  loop_->run(n, [&](int slot, std::size_t begin, std::size_t end) {
+    LineScratch& s = line_scratch_.at(static_cast<std::size_t>(slot));
+    for (std::size_t i = begin; i < end; ++i) body(s, i);
+  });
+}
 
 void TrackerCore::advance_to(Micros t) {
   if (!anchored_) {
@@ -47,10 +73,13 @@ void TrackerCore::run_tick(Micros t) {
 }
 
 void TrackerCore::refresh(Micros now) {
-  for (Line& l : lines_) {
+  std::uint64_t refits = 0;
+  for (const Line& l : lines_) refits += l.dirty && l.events.size() >= 3;
+  each_line(refits * kFitWork, [&](LineScratch&, std::size_t i) {
+    Line& l = lines_[i];
     if (l.dirty && l.events.size() >= 3) l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
     l.dirty = false;
-  }
+  });
   for (Cluster& c : clusters_) {
     if (!c.alive || !c.dirty) continue;
     c.fit = fit_line2(c.events.moments());
@@ -102,61 +131,67 @@ void TrackerCore::check_clusters(Micros now) {
 }
 
 // Projects the line's events on its direction through m(now), into their
-// bins (bins_), and returns the longest run of bins.
-BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty) {
+// bins (s.bins), and returns the longest run of bins.
+BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, LineScratch& s) const {
   const Point2 m = line_midpoint(l.geom, now);
-  bins_.clear();
-  for (const PointEvent& e : l.events) bins_.push_back(bin_of(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y), params_.bin_px));
-  return longest_run_of_bins(bins_, max_empty, run_scratch_);
+  s.bins.clear();
+  for (const PointEvent& e : l.events) s.bins.push_back(bin_of(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y), params_.bin_px));
+  return longest_run_of_bins(s.bins, max_empty, s.runs);
 }
 
 // Keeps only the events inside `run`, reading the bins of the
 // connected_run call that found it (so the events are projected once).
-void TrackerCore::keep_run(Line& l, const BinRun& run) {
+void TrackerCore::keep_run(Line& l, const BinRun& run, const LineScratch& s) {
   if (run.bins() <= 0) return;
   const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
-    const std::int64_t b = bins_[i];
+    const std::int64_t b = s.bins[i];
     return b >= run.first && b <= run.last;
   });
   if (removed > 0) l.dirty = true;
 }
 
+// One line's part of the check: its cleanup, connected length or trimming
+// and the removal rules, reading and writing only this line.
+TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch& s) const {
+  if (l.fit.degenerate) return LineCheck::RemoveDegenerate;  // degenerate lines go first, nothing else is asked of them
+  if (l.state != LineState::Hibernated) {
+    if (l.events.drop_before(now - params_.line_cleanup_age_us) > 0) l.dirty = true;
+  }
+  bool remove = false;
+  bool became_active = false;
+  if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
+    const BinRun run = connected_run(l, now, params_.init_max_empty_bins, s);
+    if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px) {
+      keep_run(l, run, s);
+      l.state = LineState::Active;
+      became_active = true;
+    } else {
+      remove = true;
+    }
+  }
+  if (!remove && l.state == LineState::Active && !became_active) {
+    keep_run(l, connected_run(l, now, trim_max_empty_, s), s);
+    remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
+  }
+  if (!remove && l.state == LineState::Hibernated) {
+    remove = now - l.hibernation_start > params_.max_hibernation_us;
+  }
+  if (!remove) {
+    const Point2 m = line_midpoint(l.geom, now);
+    remove = !(m.x >= 0 && m.y >= 0 && m.x < sensor_.width && m.y < sensor_.height);
+  }
+  return remove ? LineCheck::Remove : LineCheck::Keep;
+}
+
 void TrackerCore::check_lines(Micros now) {
+  // Each line's part on its own (through the loop: in parallel), then, in
+  // index order, what reaches beyond one line.
+  std::vector<LineCheck> verdicts(lines_.size(), LineCheck::Keep);
+  each_line(events_of(lines_), [&](LineScratch& s, std::size_t i) { verdicts[i] = check_line(lines_[i], now, s); });
   std::vector<bool> removed(lines_.size(), false);
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    Line& l = lines_[i];
-    bool remove = l.fit.degenerate;  // degenerate lines go first, nothing else is asked of them
-    if (remove) {
-      removed[i] = true;
-      continue;
-    }
-    if (l.state != LineState::Hibernated) {
-      if (l.events.drop_before(now - params_.line_cleanup_age_us) > 0) l.dirty = true;
-    }
-    bool became_active = false;
-    if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
-      const BinRun run = connected_run(l, now, params_.init_max_empty_bins);
-      if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px) {
-        keep_run(l, run);
-        l.state = LineState::Active;
-        became_active = true;
-      } else {
-        remove = true;
-      }
-    }
-    if (!remove && l.state == LineState::Active && !became_active) {
-      keep_run(l, connected_run(l, now, trim_max_empty_));
-      remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
-    }
-    if (!remove && l.state == LineState::Hibernated) {
-      remove = now - l.hibernation_start > params_.max_hibernation_us;
-    }
-    if (!remove) {
-      const Point2 m = line_midpoint(l.geom, now);
-      remove = !(m.x >= 0 && m.y >= 0 && m.x < sensor_.width && m.y < sensor_.height);
-    }
-    removed[i] = remove;
-    if (remove && params_.id_handover && l.id >= 0) remember_lost(l, now);
+    removed[i] = verdicts[i] != LineCheck::Keep;
+    if (verdicts[i] == LineCheck::Remove && params_.id_handover && lines_[i].id >= 0) remember_lost(lines_[i], now);
   }
   remove_lines(removed);
 }
@@ -168,12 +203,11 @@ void TrackerCore::merge_lines(Micros now) {
   // that did not merge never merges later in the step, so one ordered pass
   // over the pairs equals "apply the first merging pair, search again from
   // the start".
-  std::vector<LineShape> shapes;
-  shapes.reserve(lines_.size());
-  for (const Line& l : lines_) {
-    shapes.push_back(line_shape(l, now));
-    measure_extent(shapes.back(), l.events);
-  }
+  std::vector<LineShape> shapes(lines_.size());
+  each_line(events_of(lines_), [&](LineScratch&, std::size_t i) {
+    shapes[i] = line_shape(lines_[i], now);
+    measure_extent(shapes[i], lines_[i].events);
+  });
   std::vector<bool> gone(lines_.size(), false);
   bool any = false;
   for (std::size_t a = 0; a < lines_.size(); ++a) {

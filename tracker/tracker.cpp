@@ -9,6 +9,7 @@ Tracker::Tracker(SensorSize sensor, const Params& params, std::unique_ptr<Backen
                  std::size_t max_batch)
     : core_(sensor, params, observer), backend_(std::move(backend)), max_batch_(std::max<std::size_t>(1, max_batch)) {
   if (!backend_) throw std::invalid_argument("Tracker needs a backend");
+  core_.set_parallel_loop(backend_->parallel_loop());
 }
 
 void Tracker::push(const EventBatch& events) {

@@ -6,12 +6,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "tracker/chain.hpp"
 #include "tracker/line_merge.hpp"
 #include "core/events.hpp"
 #include "tracker/objects.hpp"
+#include "tracker/parallel_loop.hpp"
 #include "tracker/params.hpp"
 #include "tracker/runs.hpp"
 #include "tracker/surface.hpp"
@@ -89,6 +91,12 @@ class TrackerCore {
   // the matchable set outside the per-event commit (i.e. at every tick).
   std::uint64_t snapshot_epoch() const { return epoch_; }
 
+  // Where the per-line parts of the ticks run (fits, the checks' runs and
+  // trimming, the merge step's extents): nullptr (the default) runs them
+  // here, in order; a backend may offer a loop over several threads
+  // (Backend::parallel_loop). Outputs are the same either way.
+  void set_parallel_loop(ParallelLoop* loop);
+
  private:
   void label(Label l, std::int64_t object);
   void join_line(int index, const Event& e);
@@ -108,8 +116,19 @@ class TrackerCore {
   void emit_tracks(Micros now);
   void compact_clusters();
   void remove_lines(const std::vector<bool>& remove);
-  BinRun connected_run(const Line& line, Micros now, int max_empty);
-  void keep_run(Line& line, const BinRun& run);
+  // Scratch of the per-line tick work, one per ParallelLoop slot.
+  struct LineScratch {
+    std::vector<std::int64_t> bins;  // of a line's events, in time order (connected_run)
+    std::vector<std::int64_t> runs;
+  };
+  // Calls body(scratch, i) for every line i, through the loop when one is set
+  // and `work` (about the events the calls visit) is worth the hand-over.
+  void each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
+  // The per-line part of check_lines: may touch only `line` and `s`.
+  enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
+  LineCheck check_line(Line& line, Micros now, LineScratch& s) const;
+  BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s) const;
+  static void keep_run(Line& line, const BinRun& run, const LineScratch& s);
 
   SensorSize sensor_;
   Params params_;
@@ -146,10 +165,11 @@ class TrackerCore {
   std::uint64_t epoch_ = 0;
   CoreCounts counts_;
 
+  ParallelLoop* loop_ = nullptr;
+
   // Scratch, reused so that the per-event and per-tick paths do not allocate.
   std::vector<ChainCell> chain_;
-  std::vector<std::int64_t> bins_;        // of a line's events, in time order (connected_run)
-  std::vector<std::int64_t> run_scratch_;
+  std::vector<LineScratch> line_scratch_ = std::vector<LineScratch>(1);  // one per loop slot
 };
 
 }  // namespace pltrack

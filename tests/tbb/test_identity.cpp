@@ -222,6 +222,10 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     to.cell_px = std::array{16, 3, 1, 1000}[(seed / 2) % 4];
     to.chunk = std::array<std::size_t, 4>{1024, 1, 13, 100000}[(seed / 3) % 4];
     to.max_new_objects = std::array<std::size_t, 3>{32, 0, 1000000}[seed % 3];
+    // The filter on tiles or in one pass; the ticks' per-line work on the
+    // arena always or only when large.
+    to.tile_filter_min_threads = std::array{8, 1, 1000}[(seed / 5) % 3];
+    to.loop_min_work = std::array<std::uint64_t, 2>{0, 8192}[(seed / 2) % 2];
     const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), batch, push);
     const auto tbb = run_stream(s, so.sensor, p, std::make_unique<TbbBackend>(so.sensor, p, to), batch, push);
     EXPECT_TRUE(ref.first == tbb.first) << "labels differ, seed " << seed;
@@ -229,6 +233,37 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     tracks_seen += std::count(ref.second.begin(), ref.second.end(), '\n');
   }
   EXPECT_GT(tracks_seen, 20u) << "the synthetic streams must produce tracks, or the test proves little";
+}
+
+TEST(TbbIdentity, ParallelChecksOnManyLines) {
+  // dense-64: dozens of lines at every tick, so the fits, runs, trims and
+  // extents run on the arena's threads (loop_min_work 0: every tick), with
+  // both filters; the bytes must stay the reference's.
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "dense-64";
+  so.duration_s = 0.4;
+  so.events_path = tmp.file("dense.bin");
+  sim::simulate_files(so);
+  auto r = io::open_events(so.events_path);
+  EventBatch s, b;
+  while (r->next_batch(b, 1 << 16)) {
+    for (std::size_t i = 0; i < b.size(); ++i) s.push_back(b[i]);
+  }
+  for (const char* preset : {"paper", "robust"}) {
+    const Params p = preset_params(preset);
+    const auto ref = run_stream(s, r->sensor(), p, std::make_unique<ReferenceBackend>(r->sensor(), p), 4096, 65536);
+    EXPECT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 200);
+    for (const int threads : kThreads) {
+      TbbOptions to;
+      to.threads = threads;
+      to.loop_min_work = 0;
+      to.tile_filter_min_threads = threads % 2 ? 1 : 8;
+      const auto tbb = run_stream(s, r->sensor(), p, std::make_unique<TbbBackend>(r->sensor(), p, to), 4096, 65536);
+      EXPECT_TRUE(ref.first == tbb.first) << preset << ", threads " << threads << ": labels differ";
+      EXPECT_TRUE(ref.second == tbb.second) << preset << ", threads " << threads << ": tracks differ";
+    }
+  }
 }
 
 TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
