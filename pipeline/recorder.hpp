@@ -51,6 +51,7 @@ class RunRecorder final : public TrackerObserver {
   // called, instead of atomically at the end.
   RunRecorder(const std::string& tracks_path, const std::string& labels_path);
   void on_label(std::uint64_t index, Label label, std::int64_t object) override;
+  bool wants_labels() const override { return labels_ != nullptr; }
   void on_track(const TrackRow& row) override;
   // Live tracks: writes the rows so far to standard output now.
   void flush_live();

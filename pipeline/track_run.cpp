@@ -104,6 +104,7 @@ class Tee final : public TrackerObserver {
     first_.on_track(row);
     if (second_) second_->on_track(row);
   }
+  bool wants_labels() const override { return first_.wants_labels() || (second_ && second_->wants_labels()); }
 
  private:
   TrackerObserver& first_;

@@ -21,7 +21,8 @@ const char* label_name(Label l) {
 }
 
 TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserver* observer)
-    : sensor_(sensor), params_(params), observer_(observer), chain_params_(ChainParams::from(params)),
+    : sensor_(sensor), params_(params), observer_(observer), label_observer_(observer && observer->wants_labels()),
+      chain_params_(ChainParams::from(params)),
       unassigned_(sensor) {
   params_.validate();
   const double deg = std::numbers::pi / 180.0;
@@ -34,7 +35,7 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
 
 void TrackerCore::label(Label l, std::int64_t object) {
   ++counts_.by_label[static_cast<int>(l)];
-  if (observer_) observer_->on_label(counts_.events, l, object);
+  if (label_observer_) observer_->on_label(counts_.events, l, object);
   ++counts_.events;
 }
 

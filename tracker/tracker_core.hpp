@@ -40,6 +40,9 @@ class TrackerObserver {
  public:
   virtual ~TrackerObserver() = default;
   virtual void on_label(std::uint64_t /*index*/, Label /*label*/, std::int64_t /*object*/) {}
+  // false: on_label is never called (the per-event path skips it). Asked
+  // once, when the core is built.
+  virtual bool wants_labels() const { return true; }
   virtual void on_track(const TrackRow& /*row*/) {}
 };
 
@@ -133,6 +136,7 @@ class TrackerCore {
   SensorSize sensor_;
   Params params_;
   TrackerObserver* observer_;
+  bool label_observer_;  // observer_ wants labels
   ChainParams chain_params_;
   double cos_cluster_merge_;
   MergeRule merge_rule_;

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Whole-process runs of `pltrack track FILE --backend B --quiet` (no output
+# files), the reference and the tbb backend with 1 and 2 threads, taking
+# turns (round after round) so that all of them see the same machine load.
+# Prints per configuration the median and the best wall time, the median
+# CPU time (user + system) and the events/s of each, with the load average
+# before and after.
+#
+#   scripts/bench-tbb-cli.sh [--pltrack BIN] [--rounds N] [--threads "1 2"] FILE...
+set -euo pipefail
+cd "$(dirname "$0")/.."
+pl=build/pltrack rounds=5 threads="1 2"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --pltrack) pl="$2"; shift 2 ;;
+    --rounds) rounds="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    --) shift; break ;;
+    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--rounds N] [--threads LIST] FILE..." >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "bench-tbb-cli.sh: no input file" >&2; exit 2; }
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+median() { sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
+configs=("reference")
+for t in $threads; do configs+=("tbb --threads $t"); done
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads; $rounds rounds"
+for in in "$@"; do
+  events=$("$pl" track "$in" --quiet --summary "$tmp/s.json" >/dev/null && grep -o '"events": [0-9]*' "$tmp/s.json" | head -1 | grep -o '[0-9]*$')
+  echo "input: $in ($events events); load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+  for r in $(seq "$rounds"); do
+    for k in "${!configs[@]}"; do
+      # shellcheck disable=SC2086  # the configuration is several words
+      /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$pl" track "$in" --backend ${configs[$k]} --quiet >/dev/null
+      read -r w u s <"$tmp/t"
+      echo "$w" >>"$tmp/wall.$k"
+      awk -v u="$u" -v s="$s" 'BEGIN {print u + s}' >>"$tmp/cpu.$k"
+    done
+  done
+  echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  printf '| backend | wall s (median) | wall s (best) | CPU s (median) | M ev/s, median wall | M ev/s, best wall | M ev/s, CPU |\n'
+  printf '|---|---:|---:|---:|---:|---:|---:|\n'
+  for k in "${!configs[@]}"; do
+    w=$(median <"$tmp/wall.$k") b=$(sort -g "$tmp/wall.$k" | head -1) c=$(median <"$tmp/cpu.$k")
+    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v name="${configs[$k]}" \
+      'BEGIN {printf "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6}'
+    rm -f "$tmp/wall.$k" "$tmp/cpu.$k"
+  done
+done
