@@ -51,17 +51,33 @@ class BinaryReader final : public FileReader {
     out.clear();
     while (out.size() < max_events) {
       if (pos_ == len_ && !refill()) break;
-      const unsigned char* r = buf_.data() + pos_;
-      const std::uint64_t w = get_le(r, 8);
-      const std::uint64_t record_offset = file_.offset() - (len_ - pos_);
-      pos_ += 8;
-      const Micros t = t_base_ + static_cast<Micros>(w & kBinaryMaxDt);
-      const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
-      const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
-      const auto p = static_cast<std::uint8_t>(w >> 63);
-      if (validator_.accept(t, x, y, [&] { return byte_at(record_offset); })) {
-        out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
+      // Every buffered record that fits, decoded straight into the columns.
+      const std::size_t k = std::min((len_ - pos_) / 8, max_events - out.size());
+      const std::size_t base = out.size();
+      out.t.resize(base + k);
+      out.x.resize(base + k);
+      out.y.resize(base + k);
+      out.p.resize(base + k);
+      std::size_t n = base;
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t at = pos_ + 8 * i;
+        const std::uint64_t w = get_le(buf_.data() + at, 8);
+        const Micros t = t_base_ + static_cast<Micros>(w & kBinaryMaxDt);
+        const std::int64_t x = static_cast<std::int64_t>((w >> 40) & 0xFFF);
+        const std::int64_t y = static_cast<std::int64_t>((w >> 52) & 0x7FF);
+        if (validator_.accept(t, x, y, [&] { return byte_at(file_.offset() - (len_ - at)); })) {
+          out.t[n] = t;
+          out.x[n] = static_cast<std::uint16_t>(x);
+          out.y[n] = static_cast<std::uint16_t>(y);
+          out.p[n] = static_cast<std::uint8_t>(w >> 63);
+          ++n;
+        }
       }
+      pos_ += 8 * k;
+      out.t.resize(n);
+      out.x.resize(n);
+      out.y.resize(n);
+      out.p.resize(n);
     }
     return !out.empty();
   }

@@ -28,6 +28,18 @@ class EventValidator {
   // Returns true if the event is to be kept (then it is safe to narrow x, y).
   template <class Position>
   bool accept(Micros t, std::int64_t x, std::int64_t y, Position&& position) {
+    if (x < 0 || y < 0 || x >= sensor_.width || y >= sensor_.height || (have_last_ && t < last_t_)) [[unlikely]] {
+      return reject(t, x, y, position);
+    }
+    last_t_ = t;
+    have_last_ = true;
+    return true;
+  }
+
+  // An event accept() does not keep as it is: dropped and counted, or an
+  // error. Out of line, so that accept's common path stays small.
+  template <class Position>
+  [[gnu::noinline, gnu::cold]] bool reject(Micros t, std::int64_t x, std::int64_t y, Position&& position) {
     if (x < 0 || y < 0 || x >= sensor_.width || y >= sensor_.height) {
       if (drop_) {
         ++counts_.dropped_outside;
