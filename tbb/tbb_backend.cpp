@@ -209,11 +209,11 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     throw std::logic_error("TbbBackend: a microbatch crosses a refit tick");
   }
   const std::size_t n = end - begin;
-  // About 4 chunks per thread, so that workers can match ahead of the
+  // About 8 chunks per thread, so that workers can match ahead of the
   // committer also in the short microbatches of a sparse scene.
   const std::size_t size =
       threads_ == 1 ? options_.chunk
-                    : std::clamp<std::size_t>(n / (4 * static_cast<std::size_t>(threads_)),
+                    : std::clamp<std::size_t>(n / (8 * static_cast<std::size_t>(threads_)),
                                               std::min(options_.min_chunk, options_.chunk), options_.chunk);
   const std::size_t nchunks = (n + size - 1) / size;
   while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());
@@ -235,11 +235,16 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   auto claim = [](Chunk& c) { return !c.claimed.exchange(true, std::memory_order_relaxed); };
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
+  // Helpers take chunks from the end backwards, the committer from the
+  // front: a helper that starts late still matches chunks the committer
+  // reaches last, and once the committer has claimed a helper's next chunk
+  // it has claimed every chunk before that one too, so the helper stops.
   auto worker = [&] {
     handoff::begin_task();
-    for (std::size_t j; !stop.load(std::memory_order_relaxed) && (j = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
-      Chunk& c = *chunks_[j];
-      if (claim(c)) match_chunk(ev, c);
+    for (std::size_t k; !stop.load(std::memory_order_relaxed) && (k = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
+      Chunk& c = *chunks_[nchunks - 1 - k];
+      if (!claim(c)) break;
+      match_chunk(ev, c);
     }
     handoff::end_task();
   };

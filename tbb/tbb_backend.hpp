@@ -32,7 +32,7 @@ struct TbbOptions {
   int tile_filter_min_threads = 8;
   int tile_px = 32;           // filter tiles
   int cell_px = 16;           // match grid cells
-  // Events per match task: a microbatch is cut into about 4 chunks per
+  // Events per match task: a microbatch is cut into about 8 chunks per
   // thread, each of min_chunk .. chunk events (chunk alone if smaller).
   std::size_t chunk = 1024;
   std::size_t min_chunk = 64;

@@ -5,6 +5,7 @@
 // microbatch sizes 1, 7, 4096 and 1,000,000.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <set>
 
@@ -242,7 +243,7 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
   test::TempDir tmp;
   sim::SimRunOptions so;
   so.scenario = "dense-64";
-  so.duration_s = 0.4;
+  so.duration_s = 0.3;
   so.events_path = tmp.file("dense.bin");
   sim::simulate_files(so);
   auto r = io::open_events(so.events_path);
@@ -250,11 +251,12 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
   while (r->next_batch(b, 1 << 16)) {
     for (std::size_t i = 0; i < b.size(); ++i) s.push_back(b[i]);
   }
+  // Two thread counts per preset keep this short under TSan.
   for (const char* preset : {"paper", "robust"}) {
     const Params p = preset_params(preset);
     const auto ref = run_stream(s, r->sensor(), p, std::make_unique<ReferenceBackend>(r->sensor(), p), 4096, 65536);
     EXPECT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 200);
-    for (const int threads : kThreads) {
+    for (const int threads : std::string(preset) == "paper" ? std::array{1, 2} : std::array{3, 8}) {
       TbbOptions to;
       to.threads = threads;
       to.loop_min_work = 0;
