@@ -197,6 +197,15 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
       own = grid_.match(e);
       ++counters_.events_by_committer;
     }
+    if (sv->line_matches == 1 && core.lines().size() == grid_.lines()) {
+      // The common case: one line of the copy and no line created since
+      // (which could make it two): complete() would change nothing.
+      MatchVerdict v;
+      v.line_matches = 1;
+      v.line = sv->line;
+      core.commit_filtered(e, v);
+      continue;
+    }
     core.commit_filtered(e, complete(core, e, *sv));
   }
 }
