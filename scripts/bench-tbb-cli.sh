@@ -6,17 +6,20 @@
 # CPU time (user + system) and the events/s of each, with the load average
 # before and after.
 #
-#   scripts/bench-tbb-cli.sh [--pltrack BIN] [--rounds N] [--threads "1 2"] FILE...
+#   scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads "1 2"] FILE...
+#   --baseline BIN: an older build's pltrack, its reference and tbb rows
+#                   in the same rounds (for before/after ratios).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pl=build/pltrack rounds=5 threads="1 2"
+pl=build/pltrack base="" rounds=5 threads="1 2"
 while [ $# -gt 0 ]; do
   case "$1" in
     --pltrack) pl="$2"; shift 2 ;;
+    --baseline) base="$2"; shift 2 ;;
     --rounds) rounds="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --) shift; break ;;
-    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--rounds N] [--threads LIST] FILE..." >&2; exit 2 ;;
+    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads LIST] FILE..." >&2; exit 2 ;;
     *) break ;;
   esac
 done
@@ -24,16 +27,22 @@ done
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 median() { sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
-configs=("reference")
-for t in $threads; do configs+=("tbb --threads $t"); done
+# Each configuration: "binary|backend arguments".
+configs=("$pl|reference")
+for t in $threads; do configs+=("$pl|tbb --threads $t"); done
+if [ -n "$base" ]; then
+  configs+=("$base|reference")
+  for t in $threads; do configs+=("$base|tbb --threads $t"); done
+fi
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads; $rounds rounds"
 for in in "$@"; do
   events=$("$pl" track "$in" --quiet --summary "$tmp/s.json" >/dev/null && grep -o '"events": [0-9]*' "$tmp/s.json" | head -1 | grep -o '[0-9]*$')
   echo "input: $in ($events events); load before: $(cut -d' ' -f1-3 /proc/loadavg)"
   for r in $(seq "$rounds"); do
     for k in "${!configs[@]}"; do
-      # shellcheck disable=SC2086  # the configuration is several words
-      /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$pl" track "$in" --backend ${configs[$k]} --quiet >/dev/null
+      bin="${configs[$k]%%|*}" args="${configs[$k]#*|}"
+      # shellcheck disable=SC2086  # the arguments are several words
+      /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$bin" track "$in" --backend $args --quiet >/dev/null
       read -r w u s <"$tmp/t"
       echo "$w" >>"$tmp/wall.$k"
       awk -v u="$u" -v s="$s" 'BEGIN {print u + s}' >>"$tmp/cpu.$k"
@@ -44,7 +53,9 @@ for in in "$@"; do
   printf '|---|---:|---:|---:|---:|---:|---:|\n'
   for k in "${!configs[@]}"; do
     w=$(median <"$tmp/wall.$k") b=$(sort -g "$tmp/wall.$k" | head -1) c=$(median <"$tmp/cpu.$k")
-    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v name="${configs[$k]}" \
+    name="${configs[$k]#*|}"
+    [ "${configs[$k]%%|*}" = "$pl" ] || name="$name (baseline)"
+    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v name="$name" \
       'BEGIN {printf "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6}'
     rm -f "$tmp/wall.$k" "$tmp/cpu.$k"
   done
