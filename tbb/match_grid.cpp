@@ -152,6 +152,20 @@ SnapVerdict MatchGrid::match(const Event& e) const {
   return v;
 }
 
+void MatchGrid::line_cells(const LineGeom& g, std::vector<std::uint32_t>& out) const {
+  if (!g.matchable) return;
+  std::vector<Hit> hits;
+  cover(line_region(g), 0, hits);
+  for (const Hit& h : hits) out.push_back(h.cell);
+}
+
+void MatchGrid::cluster_cells(const ClusterGeom& g, std::vector<std::uint32_t>& out) const {
+  if (!g.valid) return;
+  std::vector<Hit> hits;
+  cover(cluster_region(g), 0, hits);
+  for (const Hit& h : hits) out.push_back(h.cell);
+}
+
 void MatchGrid::matching_clusters(const Event& e, std::vector<int>& out) const {
   out.clear();
   for_matching_clusters(e, [&](int j) { out.push_back(j); });

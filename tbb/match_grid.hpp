@@ -47,6 +47,14 @@ class MatchGrid {
   // than kInline of them.
   void matching_clusters(const Event& e, std::vector<int>& out) const;
 
+  // For objects created after build(): the cells in which an event of
+  // [t0, t1] can match them (the regions the copy's objects get), appended
+  // to `out`. None for a line that cannot match or an invalid cluster.
+  void line_cells(const LineGeom& g, std::vector<std::uint32_t>& out) const;
+  void cluster_cells(const ClusterGeom& g, std::vector<std::uint32_t>& out) const;
+  std::size_t cells() const { return static_cast<std::size_t>(grid_w_) * static_cast<std::size_t>(grid_h_); }
+  std::size_t cell(const Event& e) const { return cell_of(e); }
+
  private:
   // What can match an object: a box and a slab lo <= u . p <= hi.
   struct Region {

@@ -52,6 +52,8 @@ TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions
       arena_(threads_),
       grid_(sensor, params, options.cell_px) {
   params_.validate();
+  fresh_.lines.resize(grid_.cells());
+  fresh_.clusters.resize(grid_.cells());
   if (options_.chunk == 0) throw std::invalid_argument("TbbBackend: chunk must be >= 1");
   if (threads_ >= options_.tile_filter_min_threads) {
     tiles_.emplace(sensor, params, options.tile_px);
@@ -119,6 +121,13 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
   }
   // Every later event of this interval is at or after t_first and before the next tick.
   grid_.build(core, t_first, core.next_tick() - 1);
+  for (const std::uint32_t c : fresh_.touched) {
+    fresh_.lines[c].clear();
+    fresh_.clusters[c].clear();
+  }
+  fresh_.touched.clear();
+  fresh_.lines_seen = grid_.lines();
+  fresh_.clusters_seen = grid_.clusters();
   have_grid_ = true;
   grid_epoch_ = core.snapshot_epoch();
   ++counters_.grid_builds;
@@ -136,19 +145,43 @@ void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
   }
 }
 
+void TbbBackend::sync_fresh(const TrackerCore& core) {
+  const auto list = [&](std::vector<std::vector<std::int32_t>>& by_cell, std::size_t j) {
+    for (const std::uint32_t c : fresh_.cells) {
+      by_cell[c].push_back(static_cast<std::int32_t>(j));
+      fresh_.touched.push_back(c);
+    }
+    fresh_.cells.clear();
+  };
+  for (; fresh_.lines_seen < core.lines().size(); ++fresh_.lines_seen) {
+    grid_.line_cells(core.lines()[fresh_.lines_seen].geom, fresh_.cells);
+    list(fresh_.lines, fresh_.lines_seen);
+  }
+  for (; fresh_.clusters_seen < core.clusters().size(); ++fresh_.clusters_seen) {
+    grid_.cluster_cells(core.clusters()[fresh_.clusters_seen].geom, fresh_.cells);
+    list(fresh_.clusters, fresh_.clusters_seen);
+  }
+}
+
 MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv) {
   // What match_event would give on the current state: the grid's lines in
   // index order, then the lines created after it; when no line matches, its
-  // clusters that are still alive, then the clusters created after it.
+  // clusters that are still alive, then the clusters created after it. Of
+  // those created after it, only the ones listed in the event's cell can
+  // match (their regions are the copy's), in ascending order.
   MatchVerdict v;
   v.line_matches = sv.line_matches;
   v.line = sv.line;
   const double ex = e.x, ey = e.y;
   const auto& lines = core.lines();
-  for (std::size_t j = grid_.lines(); j < lines.size() && v.line_matches < 2; ++j) {
+  sync_fresh(core);
+  const std::size_t cell = grid_.cell(e);
+  for (const std::int32_t j : fresh_.lines[cell]) {
+    if (v.line_matches >= 2) break;
     ++counters_.new_object_tests;
-    if (line_matches(lines[j].geom, ex, ey, e.t, params_.line_add_distance_px) && ++v.line_matches == 1) {
-      v.line = static_cast<int>(j);
+    if (line_matches(lines[static_cast<std::size_t>(j)].geom, ex, ey, e.t, params_.line_add_distance_px) &&
+        ++v.line_matches == 1) {
+      v.line = j;
     }
   }
   if (v.line_matches >= 1) return v;
@@ -165,12 +198,11 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
     const int j = snap[k];
     if (clusters[static_cast<std::size_t>(j)].alive) cluster_list_.push_back(j);  // not merged or promoted meanwhile
   }
-  for (std::size_t j = grid_.clusters(); j < clusters.size(); ++j) {
-    if (!clusters[j].alive) continue;
+  for (const std::int32_t j : fresh_.clusters[cell]) {
+    const Cluster& c = clusters[static_cast<std::size_t>(j)];
+    if (!c.alive) continue;
     ++counters_.new_object_tests;
-    if (cluster_matches(clusters[j].geom, ex, ey, params_.cluster_add_distance_px)) {
-      cluster_list_.push_back(static_cast<int>(j));
-    }
+    if (cluster_matches(c.geom, ex, ey, params_.cluster_add_distance_px)) cluster_list_.push_back(j);
   }
   v.clusters = cluster_list_.data();
   v.n_clusters = static_cast<int>(cluster_list_.size());

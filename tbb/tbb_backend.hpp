@@ -92,6 +92,7 @@ class TbbBackend final : public Backend {
   // by_worker: a worker claimed the chunk (its published verdicts are used).
   void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core);
   MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv);
+  void sync_fresh(const TrackerCore& core);
 
   const Params params_;
   const TbbOptions options_;
@@ -111,6 +112,16 @@ class TbbBackend final : public Backend {
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
   std::vector<std::unique_ptr<Chunk>> chunks_;
   std::vector<int> cluster_list_, overflow_list_;
+  // Objects created since the grid was built, listed by the cells of their
+  // regions in ascending index order: complete() tests those of the event's
+  // cell only (the committer's cost no longer grows with every new object).
+  struct Fresh {
+    std::vector<std::vector<std::int32_t>> lines, clusters;  // by cell
+    std::vector<std::uint32_t> touched;                      // cells to clear at the next build
+    std::size_t lines_seen = 0, clusters_seen = 0;           // core's objects listed so far
+    std::vector<std::uint32_t> cells;                        // scratch
+  };
+  Fresh fresh_;
   TbbCounters counters_;
 };
 

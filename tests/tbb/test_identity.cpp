@@ -289,7 +289,7 @@ TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
   const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), 1 << 20, 1 << 20);
   EXPECT_TRUE(ref.first == cap.labels);
   EXPECT_TRUE(ref.second == cap.tracks);
-  EXPECT_GT(tb->counters().new_object_tests, 1000u);
+  EXPECT_GT(tb->counters().new_object_tests, 200u);  // of the new objects listed in the events' cells
   EXPECT_GT(tr.core().counts().clusters_created, 20u);
 }
 
