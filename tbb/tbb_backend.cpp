@@ -289,7 +289,8 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     }
     handoff::end_task();
   };
-  const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
+  const std::size_t helpers =
+      n < options_.helper_min_events ? 0 : std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
   const auto commit_all = [&] {
     for (std::size_t j = 0; j < nchunks; ++j) {
       Chunk& c = *chunks_[j];

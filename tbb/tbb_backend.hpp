@@ -36,12 +36,16 @@ struct TbbOptions {
   // thread, each of min_chunk .. chunk events (chunk alone if smaller).
   std::size_t chunk = 1024;
   std::size_t min_chunk = 64;
+  // Microbatches of fewer events the committer matches alone: a helper
+  // that has to be woken arrives after it would have been done (the
+  // sparse flight's microbatches hold about 700 events).
+  std::size_t helper_min_events = 2048;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
   // The ticks' per-line work goes to the arena from this much work on
   // (ParallelLoop::min_work; 0: always).
-  std::uint64_t loop_min_work = 8192;
+  std::uint64_t loop_min_work = 16384;
 };
 
 struct TbbCounters {

@@ -72,6 +72,7 @@ TEST_F(TbbCrossing, BackendCommitsTheReferenceVerdicts) {
   TbbOptions to;
   to.threads = 2;
   to.chunk = 7;
+  to.helper_min_events = 0;  // a short microbatch, helpers all the same
   TbbBackend tbb(test::kSensor, params, to);
   const auto want = run(ref);
   const auto got = run(tbb);

@@ -226,7 +226,8 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     // The filter on tiles or in one pass; the ticks' per-line work on the
     // arena always or only when large.
     to.tile_filter_min_threads = std::array{8, 1, 1000}[(seed / 5) % 3];
-    to.loop_min_work = std::array<std::uint64_t, 2>{0, 8192}[(seed / 2) % 2];
+    to.loop_min_work = std::array<std::uint64_t, 2>{0, 16384}[(seed / 2) % 2];
+    to.helper_min_events = std::array<std::size_t, 2>{0, 2048}[(seed / 8) % 2];  // helpers also in short microbatches
     const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), batch, push);
     const auto tbb = run_stream(s, so.sensor, p, std::make_unique<TbbBackend>(so.sensor, p, to), batch, push);
     EXPECT_TRUE(ref.first == tbb.first) << "labels differ, seed " << seed;
@@ -260,6 +261,7 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
       TbbOptions to;
       to.threads = threads;
       to.loop_min_work = 0;
+      to.helper_min_events = 0;
       to.tile_filter_min_threads = threads % 2 ? 1 : 8;
       const auto tbb = run_stream(s, r->sensor(), p, std::make_unique<TbbBackend>(r->sensor(), p, to), 4096, 65536);
       EXPECT_TRUE(ref.first == tbb.first) << preset << ", threads " << threads << ": labels differ";
