@@ -1,10 +1,12 @@
 // The oneTBB backend: the per-event work in parallel on every core, the
 // sequential commit through the shared TrackerCore, as the opencl backend
-// splits it (docs/tbb.md). Filter verdicts come from TileFilter (exact by
-// construction); match verdicts of a microbatch come from worker threads
-// against a frozen MatchGrid, while the calling thread commits the events in
-// stream order and completes each verdict with the objects created after the
-// grid was built. Results never depend on the schedule.
+// splits it (docs/tbb.md). Filter verdicts come from one SaeFilter pass per
+// batch (below 8 threads; the pipeline runs it beside the tracking) or from
+// TileFilter (exact by construction); match verdicts of a microbatch come
+// from helper tasks against a frozen MatchGrid, while the calling thread
+// commits the events in stream order and completes each verdict with the
+// objects created after the grid was built; the ticks' per-line work runs
+// on the arena through parallel_loop(). Results never depend on the schedule.
 #pragma once
 
 #include <oneapi/tbb/global_control.h>
@@ -66,7 +68,6 @@ class TbbBackend final : public Backend {
   std::vector<BackendFigure> figures() const override;
   // The ticks' per-line work runs on the arena too (parallel_for, isolated).
   ParallelLoop* parallel_loop() override { return &loop_; }
-  bool tiled_filter() const { return tiles_.has_value(); }
 
   int threads() const { return threads_; }
   oneapi::tbb::task_arena& arena() { return arena_; }
