@@ -7,8 +7,10 @@
 
 #include <array>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
+#include "io/input_error.hpp"
 #include "io/reader.hpp"
 #include "io/writer.hpp"
 #include "pipeline/recorder.hpp"
@@ -177,6 +179,35 @@ TEST(TbbIdentity, PipelinedShortStreams) {
       expect_same(ref, run_file(input, "tbb", batch, threads, tmp), what);
     }
   }
+}
+
+TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
+  // A bad record deep in the file (x outside the sensor, 150,000 events in):
+  // the decoding stage's error reaches the caller as the reference's
+  // InputError, with every thread count.
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "powerline-flight";
+  so.duration_s = 1.5;
+  so.events_path = tmp.file("sim.bin");
+  sim::simulate_files(so);
+  const std::string input = prefix_file(so.events_path, 150000, tmp, "bad");
+  {
+    std::ofstream out(input, std::ios::binary | std::ios::app);
+    const std::uint64_t w = (std::uint64_t{2000000} & 0xFFFFFFFFFFull) | (std::uint64_t{4000} << 40) | (std::uint64_t{10} << 52);
+    for (int i = 0; i < 8; ++i) out.put(static_cast<char>(w >> (8 * i)));
+  }
+  const auto message = [&](const std::string& backend, int threads) {
+    try {
+      run_file(input, backend, 4096, threads, tmp);
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string want = message("reference", 0);
+  EXPECT_NE(want.find("outside the"), std::string::npos) << want;
+  for (const int threads : kThreads) EXPECT_EQ(message("tbb", threads), want) << "threads " << threads;
 }
 
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
