@@ -19,12 +19,12 @@ struct Slot {
 constexpr std::size_t kSlots = 4;
 
 // A stage hands its batch and its own state to the next stage, or to its
-// next run, which may be on another thread: for TSan both are hand-overs.
-void stage_begins() { handoff::begin_task(); }
-void stage_ends() {
-  handoff::end_task();
-  handoff::joined();
-}
+// next run, which may be on another thread: for TSan both are hand-overs
+// (also when the stage throws: the pipeline then hands the exception on).
+struct Stage {
+  handoff::JoinAtExit joined;  // destroyed last: end_task, then joined
+  handoff::TaskScope task;
+};
 
 }  // namespace
 
@@ -39,36 +39,33 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
   using oneapi::tbb::flow_control;
   using oneapi::tbb::make_filter;
   const auto read = [&](flow_control& fc) -> Slot* {
-    stage_begins();
+    const Stage stage;
     Slot& s = slots[next++ % kSlots];
     const bool more = reader.next_batch(s.events, read_size);
-    stage_ends();
     if (!more) fc.stop();
     return more ? &s : nullptr;
   };
   const auto filter = [&](Slot* s) {
-    stage_begins();
+    const Stage stage;
     backend.filter_ahead(s->events, s->pass);
-    stage_ends();
     return s;
   };
   const auto track = [&](Slot* s) {
-    stage_begins();
+    const Stage stage;
     if (!s->events.empty()) {  // push() would not take the verdicts of an empty batch
       if (before_push) before_push(s->events);
       backend.use_verdicts(&s->pass);
       tracker.push(s->events);
       if (after_push) after_push();
     }
-    stage_ends();
   };
   const auto stages = make_filter<void, Slot*>(filter_mode::serial_in_order, read) &
                       make_filter<Slot*, Slot*>(filter_mode::serial_in_order, filter) &
                       make_filter<Slot*, void>(filter_mode::serial_in_order, track);
   const auto run = [&] { oneapi::tbb::parallel_pipeline(kSlots, stages); };
   handoff::publish();  // after the stages are built: their threads read them
+  const handoff::JoinAtExit joined;  // also when a stage's exception comes back
   backend.arena().execute(run);
-  handoff::joined();
 }
 
 }  // namespace pltrack

@@ -38,4 +38,20 @@ inline void end_task() {}
 inline void joined() {}
 #endif
 
+// The same edges for code an exception may leave: a task body that throws
+// (its end_task) and a thread whose wait rethrows a task's exception (its
+// joined), so that TSan sees the hand-over oneTBB makes on that path too.
+struct TaskScope {
+  TaskScope() { begin_task(); }
+  ~TaskScope() { end_task(); }
+  TaskScope(const TaskScope&) = delete;
+  TaskScope& operator=(const TaskScope&) = delete;
+};
+struct JoinAtExit {
+  JoinAtExit() = default;
+  ~JoinAtExit() { joined(); }
+  JoinAtExit(const JoinAtExit&) = delete;
+  JoinAtExit& operator=(const JoinAtExit&) = delete;
+};
+
 }  // namespace pltrack::handoff
