@@ -47,12 +47,25 @@ class MatchGrid {
   // than kInline of them.
   void matching_clusters(const Event& e, std::vector<int>& out) const;
 
+  // For objects created after build(): the cells in which an event of
+  // [t0, t1] can match them (the regions the copy's objects get), appended
+  // to `out`. None for a line that cannot match or an invalid cluster.
+  void line_cells(const LineGeom& g, std::vector<std::uint32_t>& out) const;
+  void cluster_cells(const ClusterGeom& g, std::vector<std::uint32_t>& out) const;
+  std::size_t cells() const { return static_cast<std::size_t>(grid_w_) * static_cast<std::size_t>(grid_h_); }
+  std::size_t cell(const Event& e) const { return cell_of(e); }
+
  private:
   // What can match an object: a box and a slab lo <= u . p <= hi.
   struct Region {
     double x0, x1, y0, y1;
     double ux, uy, lo, hi;
     bool everywhere;
+  };
+  // The slab of a line's region, tested before line_matches (no division):
+  // it rejects most candidates of a cell. Everywhere: 0 . p = 0 in (-inf, inf).
+  struct Band {
+    double ux, uy, lo, hi;
   };
   struct Hit {
     std::uint32_t cell;
@@ -78,6 +91,7 @@ class MatchGrid {
   int cell_px_, grid_w_, grid_h_;
   Micros t0_ = 0, t1_ = -1;
   std::vector<LineGeom> lines_;
+  std::vector<Band> bands_;  // by line
   std::vector<ClusterGeom> clusters_;
   Cells line_cells_, cluster_cells_;
   std::vector<Hit> hits_;

@@ -1,10 +1,12 @@
 // The oneTBB backend: the per-event work in parallel on every core, the
 // sequential commit through the shared TrackerCore, as the opencl backend
-// splits it (docs/tbb.md). Filter verdicts come from TileFilter (exact by
-// construction); match verdicts of a microbatch come from worker threads
-// against a frozen MatchGrid, while the calling thread commits the events in
-// stream order and completes each verdict with the objects created after the
-// grid was built. Results never depend on the schedule.
+// splits it (docs/tbb.md). Filter verdicts come from one SaeFilter pass per
+// batch (below 8 threads; the pipeline runs it beside the tracking) or from
+// TileFilter (exact by construction); match verdicts of a microbatch come
+// from helper tasks against a frozen MatchGrid, while the calling thread
+// commits the events in stream order and completes each verdict with the
+// objects created after the grid was built; the ticks' per-line work runs
+// on the arena through parallel_loop(). Results never depend on the schedule.
 #pragma once
 
 #include <oneapi/tbb/global_control.h>
@@ -20,17 +22,32 @@
 #include "tbb/match_grid.hpp"
 #include "tbb/tile_filter.hpp"
 #include "tracker/backend.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack {
 
 struct TbbOptions {
   int threads = 0;            // task arena size; 0: every hardware thread
+  // The filter runs on tiles in parallel (TileFilter) with at least this
+  // many threads, else as one SaeFilter pass over each batch (about a
+  // third of the tiles' CPU time; the pipeline overlaps it with tracking).
+  int tile_filter_min_threads = 8;
   int tile_px = 32;           // filter tiles
   int cell_px = 16;           // match grid cells
-  std::size_t chunk = 1024;   // events per match task
+  // Events per match task: a microbatch is cut into about 8 chunks per
+  // thread, each of min_chunk .. chunk events (chunk alone if smaller).
+  std::size_t chunk = 1024;
+  std::size_t min_chunk = 64;
+  // Microbatches of fewer events the committer matches alone: a helper
+  // that has to be woken arrives after it would have been done (the
+  // sparse flight's microbatches hold about 700 events).
+  std::size_t helper_min_events = 2048;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
+  // The ticks' per-line work goes to the arena from this much work on
+  // (ParallelLoop::min_work; 0: always).
+  std::uint64_t loop_min_work = 16384;
 };
 
 struct TbbCounters {
@@ -49,6 +66,8 @@ class TbbBackend final : public Backend {
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
   std::vector<BackendFigure> figures() const override;
+  // The ticks' per-line work runs on the arena too (parallel_for, isolated).
+  ParallelLoop* parallel_loop() override { return &loop_; }
 
   int threads() const { return threads_; }
   oneapi::tbb::task_arena& arena() { return arena_; }
@@ -63,11 +82,22 @@ class TbbBackend final : public Backend {
 
  private:
   struct Chunk;
+  class Loop final : public ParallelLoop {
+   public:
+    explicit Loop(TbbBackend& owner) : owner_(owner) {}
+    int slots() const override { return owner_.threads_; }
+    std::uint64_t min_work() const override { return owner_.options_.loop_min_work; }
+    void run(std::size_t n, const Body& body) override;
+
+   private:
+    TbbBackend& owner_;
+  };
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
   // by_worker: a worker claimed the chunk (its published verdicts are used).
   void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core);
   MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv);
+  void sync_fresh(const TrackerCore& core);
 
   const Params params_;
   const TbbOptions options_;
@@ -76,7 +106,9 @@ class TbbBackend final : public Backend {
   // worker pool must grow to fill the arena.
   std::optional<oneapi::tbb::global_control> pool_;
   oneapi::tbb::task_arena arena_;
-  TileFilter filter_;
+  std::optional<TileFilter> tiles_;  // with tile_filter_min_threads or more
+  std::optional<SaeFilter> sae_;     // else
+  Loop loop_{*this};
   MatchGrid grid_;
   bool have_grid_ = false;
   std::uint64_t grid_epoch_ = 0;
@@ -85,6 +117,16 @@ class TbbBackend final : public Backend {
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
   std::vector<std::unique_ptr<Chunk>> chunks_;
   std::vector<int> cluster_list_, overflow_list_;
+  // Objects created since the grid was built, listed by the cells of their
+  // regions in ascending index order: complete() tests those of the event's
+  // cell only (the committer's cost no longer grows with every new object).
+  struct Fresh {
+    std::vector<std::vector<std::int32_t>> lines, clusters;  // by cell
+    std::vector<std::uint32_t> touched;                      // cells to clear at the next build
+    std::size_t lines_seen = 0, clusters_seen = 0;           // core's objects listed so far
+    std::vector<std::uint32_t> cells;                        // scratch
+  };
+  Fresh fresh_;
   TbbCounters counters_;
 };
 

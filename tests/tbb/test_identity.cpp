@@ -5,9 +5,12 @@
 // microbatch sizes 1, 7, 4096 and 1,000,000.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
+#include "io/input_error.hpp"
 #include "io/reader.hpp"
 #include "io/writer.hpp"
 #include "pipeline/recorder.hpp"
@@ -178,6 +181,35 @@ TEST(TbbIdentity, PipelinedShortStreams) {
   }
 }
 
+TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
+  // A bad record deep in the file (x outside the sensor, 150,000 events in):
+  // the decoding stage's error reaches the caller as the reference's
+  // InputError, with every thread count.
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "powerline-flight";
+  so.duration_s = 1.5;
+  so.events_path = tmp.file("sim.bin");
+  sim::simulate_files(so);
+  const std::string input = prefix_file(so.events_path, 150000, tmp, "bad");
+  {
+    std::ofstream out(input, std::ios::binary | std::ios::app);
+    const std::uint64_t w = (std::uint64_t{2000000} & 0xFFFFFFFFFFull) | (std::uint64_t{4000} << 40) | (std::uint64_t{10} << 52);
+    for (int i = 0; i < 8; ++i) out.put(static_cast<char>(w >> (8 * i)));
+  }
+  const auto message = [&](const std::string& backend, int threads) {
+    try {
+      run_file(input, backend, 4096, threads, tmp);
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string want = message("reference", 0);
+  EXPECT_NE(want.find("outside the"), std::string::npos) << want;
+  for (const int threads : kThreads) EXPECT_EQ(message("tbb", threads), want) << "threads " << threads;
+}
+
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
 class Capture final : public TrackerObserver {
  public:
@@ -222,6 +254,11 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     to.cell_px = std::array{16, 3, 1, 1000}[(seed / 2) % 4];
     to.chunk = std::array<std::size_t, 4>{1024, 1, 13, 100000}[(seed / 3) % 4];
     to.max_new_objects = std::array<std::size_t, 3>{32, 0, 1000000}[seed % 3];
+    // The filter on tiles or in one pass; the ticks' per-line work on the
+    // arena always or only when large.
+    to.tile_filter_min_threads = std::array{8, 1, 1000}[(seed / 5) % 3];
+    to.loop_min_work = std::array<std::uint64_t, 2>{0, 16384}[(seed / 2) % 2];
+    to.helper_min_events = std::array<std::size_t, 2>{0, 2048}[(seed / 8) % 2];  // helpers also in short microbatches
     const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), batch, push);
     const auto tbb = run_stream(s, so.sensor, p, std::make_unique<TbbBackend>(so.sensor, p, to), batch, push);
     EXPECT_TRUE(ref.first == tbb.first) << "labels differ, seed " << seed;
@@ -229,6 +266,39 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     tracks_seen += std::count(ref.second.begin(), ref.second.end(), '\n');
   }
   EXPECT_GT(tracks_seen, 20u) << "the synthetic streams must produce tracks, or the test proves little";
+}
+
+TEST(TbbIdentity, ParallelChecksOnManyLines) {
+  // dense-64: dozens of lines at every tick, so the fits, runs, trims and
+  // extents run on the arena's threads (loop_min_work 0: every tick), with
+  // both filters; the bytes must stay the reference's.
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "dense-64";
+  so.duration_s = 0.3;
+  so.events_path = tmp.file("dense.bin");
+  sim::simulate_files(so);
+  auto r = io::open_events(so.events_path);
+  EventBatch s, b;
+  while (r->next_batch(b, 1 << 16)) {
+    for (std::size_t i = 0; i < b.size(); ++i) s.push_back(b[i]);
+  }
+  // Two thread counts per preset keep this short under TSan.
+  for (const char* preset : {"paper", "robust"}) {
+    const Params p = preset_params(preset);
+    const auto ref = run_stream(s, r->sensor(), p, std::make_unique<ReferenceBackend>(r->sensor(), p), 4096, 65536);
+    EXPECT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 200);
+    for (const int threads : std::string(preset) == "paper" ? std::array{1, 2} : std::array{3, 8}) {
+      TbbOptions to;
+      to.threads = threads;
+      to.loop_min_work = 0;
+      to.helper_min_events = 0;
+      to.tile_filter_min_threads = threads % 2 ? 1 : 8;
+      const auto tbb = run_stream(s, r->sensor(), p, std::make_unique<TbbBackend>(r->sensor(), p, to), 4096, 65536);
+      EXPECT_TRUE(ref.first == tbb.first) << preset << ", threads " << threads << ": labels differ";
+      EXPECT_TRUE(ref.second == tbb.second) << preset << ", threads " << threads << ": tracks differ";
+    }
+  }
 }
 
 TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
@@ -252,7 +322,7 @@ TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
   const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), 1 << 20, 1 << 20);
   EXPECT_TRUE(ref.first == cap.labels);
   EXPECT_TRUE(ref.second == cap.tracks);
-  EXPECT_GT(tb->counters().new_object_tests, 1000u);
+  EXPECT_GT(tb->counters().new_object_tests, 200u);  // of the new objects listed in the events' cells
   EXPECT_GT(tr.core().counts().clusters_created, 20u);
 }
 
