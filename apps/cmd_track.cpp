@@ -68,6 +68,26 @@ int cmd_track(Args& args) {
     if (o.backend_options.device < 0) throw UsageError("--device must be >= 0");
   }
   o.backend_options.kernels_dir = args.value("--kernels-dir").value_or("");
+  if (auto m = args.value("--opencl-match-min")) {
+    try {
+      o.backend_options.opencl_match_min = std::stoll(*m);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --opencl-match-min \"" + *m + "\"");
+    }
+    if (o.backend_options.opencl_match_min < 0) throw UsageError("--opencl-match-min must be >= 0");
+    if (o.backend != "opencl") throw UsageError("--opencl-match-min applies to --backend opencl only");
+  }
+  if (auto m = args.value("--opencl-filter-piece")) {
+    long long n = 0;
+    try {
+      n = std::stoll(*m);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --opencl-filter-piece \"" + *m + "\"");
+    }
+    if (n < 1) throw UsageError("--opencl-filter-piece must be >= 1");
+    if (o.backend != "opencl") throw UsageError("--opencl-filter-piece applies to --backend opencl only");
+    o.backend_options.opencl_filter_piece = static_cast<std::size_t>(n);
+  }
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");

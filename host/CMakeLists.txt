@@ -27,6 +27,6 @@ add_library(pltrack_opencl
   ${PLTRACK_EMBEDDED_KERNELS}
 )
 target_include_directories(pltrack_opencl PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_opencl PUBLIC pltrack_tracker OpenCL::OpenCL)
+target_link_libraries(pltrack_opencl PUBLIC pltrack_tracker pltrack_reference OpenCL::OpenCL)
 # Users of the library know the backend is built in.
 target_compile_definitions(pltrack_opencl PUBLIC PLTRACK_HAVE_OPENCL=1)

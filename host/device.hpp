@@ -34,13 +34,23 @@ class DeviceBuffer {
   std::size_t capacity_ = 0;
 };
 
+// A piece of an input batch, filtered by one sequence of filter launches:
+// events [begin, end); `written` completes when its verdicts are on the
+// device (a match launch on another queue waits for it), `read` when they
+// are in pass_host.
+struct FilterPiece {
+  std::size_t begin = 0, end = 0;
+  cl::Event written, read;
+};
+
 // The events of one input batch on the device (what prepare() uploads) and
 // the filter verdicts, on the device and read back.
 struct DeviceBatch {
   DeviceBuffer t, x, y, p, pass;
   std::size_t n = 0;
-  std::vector<std::uint8_t> pass_host;  // filled by a non-blocking read; valid once `pass_ready` completed
-  cl::Event pass_ready;
+  std::vector<std::uint8_t> pass_host;  // filled by non-blocking reads, piece after piece
+  std::vector<FilterPiece> pieces;      // in stream order, covering [0, n)
+  cl::Event pass_ready;                 // the last piece's read: every verdict is in pass_host
 };
 
 enum class Stage : int { Filter = 0, Match = 1, Transfer = 2, Delta = 3 };  // Delta: match launches for new objects
@@ -50,7 +60,8 @@ enum class Stage : int { Filter = 0, Match = 1, Transfer = 2, Delta = 3 };  // D
 class Profiler {
  public:
   void add(Stage s, const cl::Event& e) { pending_.emplace_back(s, e); }
-  // Waits for every pending command and books its duration.
+  // Waits for every pending command and books its duration (call it when
+  // the device is idle anyway: it blocks).
   void harvest() {
     for (auto& [stage, ev] : pending_) {
       try {
@@ -75,10 +86,10 @@ class Profiler {
 // two the kernel allows on this device when that is less (queried, never
 // assumed). An explicit size keeps implementations that compile per
 // work-group size (PoCL) from compiling a variant per global size.
-inline std::size_t local_size_for(const cl::Kernel& k, const cl::Device& d) {
+inline std::size_t local_size_for(const cl::Kernel& k, const cl::Device& d, std::size_t cap = 64) {
   const std::size_t limit = k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d);
   std::size_t l = 1;
-  while (l * 2 <= limit && l * 2 <= 64) l *= 2;
+  while (l * 2 <= limit && l * 2 <= cap) l *= 2;
   return l;
 }
 
@@ -86,8 +97,9 @@ inline std::size_t local_size_for(const cl::Kernel& k, const cl::Device& d) {
 class KernelFn {
  public:
   KernelFn() = default;
-  KernelFn(const cl::Program& program, const char* name, const cl::Device& device)
-      : kernel_(program, name), local_(local_size_for(kernel_, device)) {}
+  // cap: the largest work-group size to use (a power of two; 64 by default).
+  KernelFn(const cl::Program& program, const char* name, const cl::Device& device, std::size_t cap = 64)
+      : kernel_(program, name), local_(local_size_for(kernel_, device, cap)) {}
   template <class... A>
   void set_args(const A&... a) {
     cl_uint i = 0;
@@ -103,13 +115,16 @@ class KernelFn {
 
 // One work-item per element, global size rounded up to the work-group size
 // (the kernels bound-check).
-inline void launch(const cl::CommandQueue& q, const KernelFn& k, std::size_t n, Stage stage, Profiler& prof) {
-  if (n == 0) return;
+// Returns the launch's event (null when n is 0); it waits for `after` first.
+inline cl::Event launch(const cl::CommandQueue& q, const KernelFn& k, std::size_t n, Stage stage, Profiler& prof,
+                        const std::vector<cl::Event>* after = nullptr) {
+  if (n == 0) return cl::Event();
   const std::size_t local = k.local();
   cl::Event ev;
   q.enqueueNDRangeKernel(k.kernel(), cl::NullRange, cl::NDRange(((n + local - 1) / local) * local), cl::NDRange(local),
-                         nullptr, &ev);
+                         after && !after->empty() ? after : nullptr, &ev);
   prof.add(stage, ev);
+  return ev;
 }
 
 template <class T>

@@ -1,5 +1,6 @@
 #include "host/filter_stage.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "kernels/shared_types.h"
@@ -13,12 +14,27 @@ std::uint32_t chunks(std::uint32_t n) { return (n + PL_SCAN_CHUNK - 1) / PL_SCAN
 
 }  // namespace
 
-FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, SensorSize sensor, const FilterParams& params)
-    : context_(rt.context()), queue_(queue), sensor_(sensor), params_(params) {
+FilterLayout default_filter_layout(const cl::Device& device) {
+  FilterLayout l;
+  if ((device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0) {
+    l.kernels = FilterKernels::Tiles;
+    l.tile_local = 1;
+    l.tile_px = 64;
+  }
+  return l;
+}
+
+FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, SensorSize sensor, const FilterParams& params,
+                         const FilterLayout& layout)
+    : context_(rt.context()), queue_(queue), sensor_(sensor), params_(params), layout_(layout) {
   const std::uint64_t plane = static_cast<std::uint64_t>(sensor.width) * static_cast<std::uint64_t>(sensor.height);
   if (sensor.width <= 0 || sensor.height <= 0 || 2 * plane >= (std::uint64_t{1} << 31)) {
     throw std::invalid_argument("OpenCL filter: unsupported sensor size " + std::to_string(sensor.width) + "x" +
                                 std::to_string(sensor.height));
+  }
+  if (layout_.tile_px < 1 || layout_.tile_px > 4096 || (layout_.tile_px & (layout_.tile_px - 1)) != 0 ||
+      layout_.block < 1 || params_.radius < 0 || params_.radius > 1000) {
+    throw std::invalid_argument("OpenCL filter: bad tile layout (tile side a power of two) or window");
   }
   plane_ = static_cast<std::uint32_t>(plane);
   keys_ = 2 * plane_;
@@ -36,46 +52,71 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
   update_ = KernelFn(prog, "pl_sae_update", dev);
 
   sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
-  cnt_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
-  off_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
-  std::uint32_t n = keys_;
-  do {
-    n = chunks(n);
-    level_sizes_.push_back(n);
-    levels_.emplace_back(context_, CL_MEM_READ_WRITE, std::size_t{n} * sizeof(cl_uint));
-  } while (n > kSerialMax);
-
-  // Every cell starts at "never".
   Profiler setup;
+  // Every cell starts at "never".
   fill_i64_.set_args(sae_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
   launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  if (layout_.kernels == FilterKernels::Events) {
+    cnt_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
+    off_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
+  } else {
+    const int ts = layout_.tile_px, r = params_.radius;
+    tw_ = (sensor.width + ts - 1) / ts;
+    th_ = (sensor.height + ts - 1) / ts;
+    const std::uint64_t side = static_cast<std::uint64_t>(ts) + 2 * static_cast<std::uint64_t>(r);
+    const std::uint64_t per_axis = static_cast<std::uint64_t>(2 * r / ts + 2);
+    const std::uint64_t cells = static_cast<std::uint64_t>(tw_) * static_cast<std::uint64_t>(th_) * 2 * side * side;
+    if (cells >= (std::uint64_t{1} << 31)) throw std::invalid_argument("OpenCL filter: tile regions too large");
+    tiles_ = static_cast<std::uint32_t>(tw_ * th_);
+    area_ = static_cast<std::uint32_t>(side * side);
+    per_event_ = static_cast<std::uint32_t>(per_axis * per_axis);
+    const std::size_t cap = layout_.tile_local;
+    tile_count_ = KernelFn(prog, "pl_tile_count", dev, cap);
+    tile_scatter_ = KernelFn(prog, "pl_tile_scatter", dev, cap);
+    tile_filter_ = KernelFn(prog, "pl_tile_filter", dev, cap);
+    tile_writeback_ = KernelFn(prog, "pl_tile_writeback", dev, cap);
+    while ((1 << ts_log2_) < ts) ++ts_log2_;
+    scratch_ = cl::Buffer(context_, CL_MEM_READ_WRITE, static_cast<std::size_t>(cells) * sizeof(cl_long));
+    frozen_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
+    fill_i64_.set_args(frozen_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
+    launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  }
   queue_.finish();
 }
 
-void FilterStage::scan(Profiler& prof) {
+void FilterStage::scan(const cl::Buffer& in, const cl::Buffer& out, std::uint32_t n, std::vector<DeviceBuffer>& levels,
+                       Profiler& prof) {
+  std::vector<std::uint32_t> sizes;
+  std::uint32_t m = n;
+  do {
+    m = chunks(m);
+    sizes.push_back(m);
+  } while (m > kSerialMax);
+  if (levels.size() < sizes.size()) levels.resize(sizes.size());
+  for (std::size_t l = 0; l < sizes.size(); ++l) levels[l].ensure(context_, std::size_t{sizes[l]} * sizeof(cl_uint));
   // Up: per-chunk sums, level after level.
-  cl::Buffer in = cnt_;
-  std::uint32_t n = keys_;
-  for (std::size_t l = 0; l < levels_.size(); ++l) {
-    scan_reduce_.set_args(in, static_cast<cl_uint>(n), levels_[l], static_cast<cl_uint>(level_sizes_[l]));
-    launch(queue_, scan_reduce_, level_sizes_[l], Stage::Filter, prof);
-    in = levels_[l];
-    n = level_sizes_[l];
+  cl::Buffer src = in;
+  std::uint32_t count = n;
+  for (std::size_t l = 0; l < sizes.size(); ++l) {
+    scan_reduce_.set_args(src, static_cast<cl_uint>(count), levels[l].get(), static_cast<cl_uint>(sizes[l]));
+    launch(queue_, scan_reduce_, sizes[l], Stage::Filter, prof);
+    src = levels[l].get();
+    count = sizes[l];
   }
-  scan_serial_.set_args(levels_.back(), static_cast<cl_uint>(level_sizes_.back()));
+  scan_serial_.set_args(levels[sizes.size() - 1].get(), static_cast<cl_uint>(sizes.back()));
   launch(queue_, scan_serial_, 1, Stage::Filter, prof);
   // Down: each level's exclusive scan, offset by its chunk's base.
-  for (std::size_t l = levels_.size(); l-- > 0;) {
+  for (std::size_t l = sizes.size(); l-- > 0;) {
     const bool bottom = l == 0;
-    const cl::Buffer& src = bottom ? cnt_ : levels_[l - 1];
-    const cl::Buffer& dst = bottom ? off_ : levels_[l - 1];
-    scan_apply_.set_args(src, dst, static_cast<cl_uint>(bottom ? keys_ : level_sizes_[l - 1]), levels_[l],
-                         static_cast<cl_uint>(level_sizes_[l]));
-    launch(queue_, scan_apply_, level_sizes_[l], Stage::Filter, prof);
+    const cl::Buffer& from = bottom ? in : levels[l - 1].get();
+    const cl::Buffer& to = bottom ? out : levels[l - 1].get();
+    scan_apply_.set_args(from, to, static_cast<cl_uint>(bottom ? n : sizes[l - 1]), levels[l].get(),
+                         static_cast<cl_uint>(sizes[l]));
+    launch(queue_, scan_apply_, sizes[l], Stage::Filter, prof);
   }
 }
 
-void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& prof) {
+void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& prof, std::size_t piece) {
   const std::size_t n = events.size();
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("OpenCL filter: batch too large");
   // The kernels mark surface cells with 2^62 (filter.cl): times must stay
@@ -84,45 +125,105 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   if (n > 0 && (events.t.front() <= -kLimit || events.t.back() >= kLimit)) {
     throw std::invalid_argument("OpenCL filter: event times beyond +-2^60 us");
   }
+  if (piece == 0) piece = 1;
+  const std::size_t largest = std::min(n, piece);
   b.n = n;
   b.t.ensure(context_, n * sizeof(cl_long));
   b.x.ensure(context_, n * sizeof(cl_ushort));
   b.y.ensure(context_, n * sizeof(cl_ushort));
   b.p.ensure(context_, n * sizeof(cl_uchar));
   b.pass.ensure(context_, n * sizeof(cl_uchar));
-  pos_.ensure(context_, n * sizeof(cl_uint));
-  slot_.ensure(context_, n * sizeof(cl_uint));
+  if (layout_.kernels == FilterKernels::Events) {
+    pos_.ensure(context_, largest * sizeof(cl_uint));
+    slot_.ensure(context_, largest * sizeof(cl_uint));
+  }
   b.pass_host.resize(n);
+  b.pieces.clear();
+  b.pass_ready = cl::Event();
   if (n == 0) return;
   static_assert(sizeof(Micros) == sizeof(cl_long));
   write_async(queue_, b.t.get(), events.t, 0, n, prof);
   write_async(queue_, b.x.get(), events.x, 0, n, prof);
   write_async(queue_, b.y.get(), events.y, 0, n, prof);
   write_async(queue_, b.p.get(), events.p, 0, n, prof);
+  for (std::size_t begin = 0; begin < n; begin += piece) {
+    if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, std::min(n, begin + piece), prof);
+    else filter_piece_tiles(b, begin, std::min(n, begin + piece), prof);
+  }
+  b.pass_ready = b.pieces.back().read;
+}
 
-  const cl_uint nn = static_cast<cl_uint>(n);
+// Pieces run in order on the in-order queue: each sees the surfaces the
+// earlier ones left, so the verdicts do not depend on the piece size.
+void FilterStage::filter_piece(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof) {
+  const std::size_t n = end - begin;
+  const cl_uint nn = static_cast<cl_uint>(n), base = static_cast<cl_uint>(begin);
   const cl_uint width = static_cast<cl_uint>(sensor_.width), height = static_cast<cl_uint>(sensor_.height);
   const cl_uint plane = plane_;
 
   fill_u32_.set_args(cnt_, static_cast<cl_uint>(keys_), cl_uint{0});
   launch(queue_, fill_u32_, keys_, Stage::Filter, prof);
-  histogram_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, cnt_, pos_.get(), sae_);
+  histogram_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, base, width, plane, cnt_, pos_.get(), sae_);
   launch(queue_, histogram_, n, Stage::Filter, prof);
-  scan(prof);
-  scatter_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, off_, pos_.get(), slot_.get());
+  scan(cnt_, off_, keys_, levels_, prof);
+  scatter_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, base, width, plane, off_, pos_.get(), slot_.get());
   launch(queue_, scatter_, n, Stage::Filter, prof);
-  sort_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, width, plane, off_, cnt_, pos_.get(), slot_.get());
+  sort_.set_args(b.x.get(), b.y.get(), b.p.get(), nn, base, width, plane, off_, cnt_, pos_.get(), slot_.get());
   launch(queue_, sort_, n, Stage::Filter, prof);
-  verdict_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, width, height, plane, sae_, off_, cnt_, slot_.get(),
-                    static_cast<cl_long>(params_.refractory_same_us), static_cast<cl_long>(params_.refractory_opposite_us),
-                    static_cast<cl_long>(params_.max_age_us), static_cast<cl_int>(params_.radius),
-                    static_cast<cl_int>(params_.min_count), b.pass.get());
-  launch(queue_, verdict_, n, Stage::Filter, prof);
-  update_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, width, plane, off_, cnt_, slot_.get(), sae_);
+  FilterPiece fp;
+  fp.begin = begin;
+  fp.end = end;
+  verdict_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, base, width, height, plane, sae_, off_, cnt_,
+                    slot_.get(), static_cast<cl_long>(params_.refractory_same_us),
+                    static_cast<cl_long>(params_.refractory_opposite_us), static_cast<cl_long>(params_.max_age_us),
+                    static_cast<cl_int>(params_.radius), static_cast<cl_int>(params_.min_count), b.pass.get());
+  fp.written = launch(queue_, verdict_, n, Stage::Filter, prof);
+  update_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, base, width, plane, off_, cnt_, slot_.get(), sae_);
   launch(queue_, update_, n, Stage::Filter, prof);
 
-  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, 0, n, b.pass_host.data(), nullptr, &b.pass_ready);
-  prof.add(Stage::Transfer, b.pass_ready);
+  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, begin, n, b.pass_host.data() + begin, nullptr, &fp.read);
+  prof.add(Stage::Transfer, fp.read);
+  b.pieces.push_back(std::move(fp));
+}
+
+// Events per block for a piece of n events: the layout's, or more where the
+// counts (blocks x tiles) would pass 2^24 entries. Only the work split
+// changes, never a verdict.
+std::uint32_t FilterStage::block_for(std::size_t n) const {
+  const std::uint64_t limit = std::uint64_t{1} << 24;
+  const std::uint64_t need = (static_cast<std::uint64_t>(n) * tiles_ + limit - 1) / limit;
+  return static_cast<std::uint32_t>(std::max<std::uint64_t>(layout_.block, need));
+}
+
+void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof) {
+  const std::size_t n = end - begin;
+  const cl_uint nn = static_cast<cl_uint>(n), base = static_cast<cl_uint>(begin);
+  const cl_uint width = static_cast<cl_uint>(sensor_.width), height = static_cast<cl_uint>(sensor_.height);
+  const cl_uint blk = block_for(n);
+  const cl_uint nblocks = static_cast<cl_uint>((n + blk - 1) / blk);
+  // (A buffer that grows is a new one; commands of earlier pieces keep the old one alive.)
+  counts_.ensure(context_, std::size_t{nblocks} * tiles_ * sizeof(cl_uint));
+  list_.ensure(context_, n * per_event_ * 16);  // PlTileEvent (filter.cl)
+  const cl_int sh = ts_log2_, r = params_.radius, tw = tw_, th = th_;
+  tile_count_.set_args(b.x.get(), b.y.get(), nn, base, sh, r, tw, th, blk, nblocks, counts_.get());
+  launch(queue_, tile_count_, nblocks, Stage::Filter, prof);
+  scan(counts_.get(), counts_.get(), nblocks * tiles_, levels_, prof);
+  tile_scatter_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, base, sh, r, tw, th, blk, nblocks,
+                         counts_.get(), list_.get());
+  launch(queue_, tile_scatter_, nblocks, Stage::Filter, prof);
+  FilterPiece fp;
+  fp.begin = begin;
+  fp.end = end;
+  tile_filter_.set_args(base, width, height, plane_, sae_, frozen_, sh, r, tw, th, nblocks, counts_.get(), list_.get(), scratch_,
+                        static_cast<cl_long>(params_.refractory_same_us),
+                        static_cast<cl_long>(params_.refractory_opposite_us), static_cast<cl_long>(params_.max_age_us),
+                        static_cast<cl_int>(params_.min_count), b.pass.get());
+  fp.written = launch(queue_, tile_filter_, tiles_, Stage::Filter, prof);
+  tile_writeback_.set_args(width, height, plane_, sh, tw, th, nblocks, counts_.get(), list_.get(), frozen_);
+  launch(queue_, tile_writeback_, tiles_, Stage::Filter, prof);
+  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, begin, n, b.pass_host.data() + begin, nullptr, &fp.read);
+  prof.add(Stage::Transfer, fp.read);
+  b.pieces.push_back(std::move(fp));
 }
 
 std::vector<Micros> FilterStage::read_surfaces() {

@@ -12,21 +12,47 @@
 
 namespace pltrack::opencl {
 
+// Which kernels compute the verdicts (the same ones: kernels/filter.cl).
+enum class FilterKernels {
+  Events,  // one work-item per event: per-cell index lists (wide devices: GPUs)
+  Tiles,   // one work-item per tile of the sensor, its events in stream order (few fast cores: CPUs)
+};
+
+struct FilterLayout {
+  FilterKernels kernels = FilterKernels::Events;
+  int tile_px = 32;              // Tiles: tile side, px (a power of two)
+  std::uint32_t block = 512;     // Tiles: events per work-item of the count and scatter kernels
+  std::size_t tile_local = 64;   // Tiles: work-group size cap of the per-block and per-tile kernels
+};
+
+// The layout for a device: Tiles with one work-item per work-group on a CPU
+// (PoCL runs a work-group on one thread: small groups spread the tiles over
+// the cores), Events elsewhere.
+FilterLayout default_filter_layout(const cl::Device& device);
+
 class FilterStage {
  public:
-  FilterStage(const Runtime& rt, const cl::CommandQueue& queue, SensorSize sensor, const FilterParams& params);
+  FilterStage(const Runtime& rt, const cl::CommandQueue& queue, SensorSize sensor, const FilterParams& params,
+              const FilterLayout& layout = {});
 
-  // Uploads `events` into `batch` and enqueues the filter and the read of the
-  // verdicts into batch.pass_host (non-blocking: wait on batch.pass_ready).
-  // The events must stay unchanged until then.
-  void enqueue(const EventBatch& events, DeviceBatch& batch, Profiler& prof);
+  // Uploads `events` into `batch` and enqueues the filter, in pieces of at
+  // most `piece` events, each followed by the non-blocking read of its
+  // verdicts into batch.pass_host (wait on a piece's `read`, or on
+  // batch.pass_ready for all). The events must stay unchanged until then.
+  void enqueue(const EventBatch& events, DeviceBatch& batch, Profiler& prof,
+               std::size_t piece = static_cast<std::size_t>(-1));
 
   // The surfaces after every enqueued batch (blocking), plane p at
   // p * width * height, row-major: for tests.
   std::vector<Micros> read_surfaces();
 
  private:
-  void scan(Profiler& prof);
+  // Exclusive prefix sum of in[0, n) into out (may be in); `levels` holds the upper levels.
+  void scan(const cl::Buffer& in, const cl::Buffer& out, std::uint32_t n, std::vector<DeviceBuffer>& levels,
+            Profiler& prof);
+  void filter_piece(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
+  void filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
+  std::uint32_t block_for(std::size_t n) const;
 
   cl::Context context_;
   cl::CommandQueue queue_;
@@ -34,12 +60,20 @@ class FilterStage {
   FilterParams params_;
   std::uint32_t plane_ = 0;
   std::uint32_t keys_ = 0;
+  FilterLayout layout_;
   cl::Buffer sae_, cnt_, off_;
-  std::vector<std::uint32_t> level_sizes_;  // sizes of the upper scan levels
-  std::vector<cl::Buffer> levels_;
+  std::vector<DeviceBuffer> levels_;
   DeviceBuffer pos_, slot_;
   KernelFn fill_u32_, fill_i64_, histogram_, scan_reduce_, scan_serial_, scan_apply_, scatter_, sort_, verdict_,
       update_;
+  // Tiles.
+  int tw_ = 0, th_ = 0;
+  std::uint32_t tiles_ = 0, area_ = 0, per_event_ = 0;  // tiles, cells of a region, most tiles per event
+  int ts_log2_ = 0;
+  cl::Buffer scratch_;  // per tile: its region, both polarities (the halo cells are used)
+  cl::Buffer frozen_;   // the surfaces before the piece (sae_ is the current one)
+  DeviceBuffer counts_, list_;
+  KernelFn tile_count_, tile_scatter_, tile_filter_, tile_writeback_;
 };
 
 }  // namespace pltrack::opencl

@@ -81,7 +81,8 @@ void MatchStage::upload_grid(const ObjectGrid& g, Profiler& prof) {
 }
 
 void MatchStage::run(const DeviceBatch& b, std::size_t begin, std::size_t count, const std::vector<std::uint32_t>* list,
-                     Micros anchor, const MatchRange& range, std::vector<PlMatchOut>& out, Profiler& prof, Stage stage) {
+                     Micros anchor, const MatchRange& range, std::vector<PlMatchOut>& out, Profiler& prof, Stage stage,
+                     const std::vector<cl::Event>* after) {
   if (list) count = list->size();
   out.resize(count);
   if (count == 0) return;
@@ -98,7 +99,7 @@ void MatchStage::run(const DeviceBatch& b, std::size_t begin, std::size_t count,
                   static_cast<cl_int>(range.c_lo), static_cast<cl_int>(range.c_hi),
                   static_cast<cl_int>(range.use_grid ? 1 : 0), static_cast<cl_int>(grid_width_), line_start_.get(),
                   line_items_.get(), cluster_start_.get(), cluster_items_.get(), out_.get());
-  launch(queue_, match_, count, stage, prof);
+  launch(queue_, match_, count, stage, prof, after);
   cl::Event ev;
   queue_.enqueueReadBuffer(out_.get(), CL_FALSE, 0, count * sizeof(PlMatchOut), out.data(), nullptr, &ev);
   prof.add(Stage::Transfer, ev);

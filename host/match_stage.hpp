@@ -45,10 +45,12 @@ class MatchStage {
   void upload_grid(const ObjectGrid& grid, Profiler& prof);
 
   // Classifies events [begin, begin + count) of `batch`, or the events listed
-  // in *list (ascending batch indices) when list is not null; blocking.
+  // in *list (ascending batch indices) when list is not null; blocking. The
+  // launch waits for the events in `after` (the filter pieces it reads,
+  // enqueued on another queue).
   void run(const DeviceBatch& batch, std::size_t begin, std::size_t count, const std::vector<std::uint32_t>* list,
            Micros anchor, const MatchRange& range, std::vector<PlMatchOut>& out, Profiler& prof,
-           Stage stage = Stage::Match);
+           Stage stage = Stage::Match, const std::vector<cl::Event>* after = nullptr);
 
   std::size_t records_uploaded() const { return records_uploaded_; }
 

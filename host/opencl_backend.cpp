@@ -16,6 +16,18 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+std::size_t resolve_match_min(std::size_t requested, const cl::Device& device) {
+  if (requested != OpenClOptions::kAutoMatchMin) return requested;
+  const cl_device_type type = device.getInfo<CL_DEVICE_TYPE>();
+  return (type & CL_DEVICE_TYPE_CPU) != 0 ? OpenClOptions::kCpuMatchMin : OpenClOptions::kGpuMatchMin;
+}
+
+int size_bucket(std::size_t n) {
+  int b = 0;
+  while (n > 1 && b + 1 < MicrobatchCosts::kBuckets) n >>= 1, ++b;
+  return b;
+}
+
 }  // namespace
 
 OpenClBackend::OpenClBackend(std::shared_ptr<const Runtime> runtime, SensorSize sensor, const Params& params,
@@ -24,28 +36,42 @@ OpenClBackend::OpenClBackend(std::shared_ptr<const Runtime> runtime, SensorSize 
       sensor_(sensor),
       params_(params),
       options_(options),
+      match_min_(resolve_match_min(options.match_min_events, runtime_->device())),
       queue_(runtime_->context(), runtime_->device(), CL_QUEUE_PROFILING_ENABLE),
-      filter_(*runtime_, queue_, sensor, FilterParams::from(params)),
-      match_(*runtime_, queue_) {
+      match_queue_(runtime_->context(), runtime_->device(), CL_QUEUE_PROFILING_ENABLE),
+      filter_(*runtime_, queue_, sensor, FilterParams::from(params),
+              options.filter_layout ? *options.filter_layout : default_filter_layout(runtime_->device())),
+      match_(*runtime_, match_queue_),
+      index_(sensor) {
   params_.validate();
 }
 
 void OpenClBackend::prepare(const EventBatch& events) {
+  // Every command of the previous batch completed (its verdicts were all
+  // read back and its launches waited for): book their device times.
+  prof_.harvest();
   try {
-    filter_.enqueue(events, batch_, prof_);
+    filter_.enqueue(events, batch_, prof_, std::max<std::size_t>(1, options_.filter_piece));
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL filter"));
   }
-  pass_ready_ = false;
+  pieces_ready_ = 0;
   ++counters_.filter_batches;
+  counters_.filter_pieces += batch_.pieces.size();
 }
 
-void OpenClBackend::wait_filter() {
-  if (pass_ready_) return;
-  const auto start = Clock::now();
-  batch_.pass_ready.wait();
-  host_wait_s_ += seconds_since(start);
-  pass_ready_ = true;
+// Waits until the verdicts of events [0, end) are in pass_host: only the
+// pieces up to the one holding end - 1, so later pieces keep filtering
+// while the host commits.
+void OpenClBackend::wait_filter(std::size_t end) {
+  if (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
+    const auto start = Clock::now();
+    while (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
+      batch_.pieces[pieces_ready_].read.wait();
+      ++pieces_ready_;
+    }
+    host_wait_s_ += seconds_since(start);
+  }
 }
 
 void OpenClBackend::sync_snapshot(const TrackerCore& core) {
@@ -95,13 +121,44 @@ void OpenClBackend::rebuild_grid() {
 
 void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   if (begin >= end) return;
-  wait_filter();
-  bool any_passed = false;
-  for (std::size_t i = begin; i < end && !any_passed; ++i) any_passed = batch_.pass_host[i] != 0;
-  if (!any_passed) {  // nothing to match: no launch
+  wait_filter(end);
+  const auto start = Clock::now();
+  std::size_t passed = 0;
+  for (std::size_t i = begin; i < end; ++i) passed += batch_.pass_host[i] != 0;
+  if (passed == 0) {  // nothing to match: no launch
     for (std::size_t i = begin; i < end; ++i) core.commit_rejected(ev[i]);
     return;
   }
+  const int path = passed < match_min_ ? 0 : 1;
+  if (path == 0) {
+    match_on_host(ev, begin, end, core);
+    counters_.host_matched_events += passed;
+    ++counters_.host_matched_microbatches;
+  } else {
+    match_with_kernel(ev, begin, end, core);
+    counters_.kernel_matched_events += passed;
+  }
+  const int b = size_bucket(passed);
+  const double s = seconds_since(start);
+  costs_.seconds[path][b] += s;
+  ++costs_.microbatches[path][b];
+  costs_.events[path][b] += passed;
+  if (path == 0) host_match_s_ += s;
+}
+
+// The reference's own match step: MatchIndex gives match_event's verdicts.
+void OpenClBackend::match_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const Event e = ev[i];
+    if (batch_.pass_host[i] == 0) {
+      core.commit_rejected(e);
+      continue;
+    }
+    core.commit_filtered(e, index_.match(core, e, index_matches_));
+  }
+}
+
+void OpenClBackend::match_with_kernel(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   try {
     sync_snapshot(core);
     if (ev.t[begin] < anchor_ || ev.t[end - 1] - anchor_ > params_.refit_interval_us) {
@@ -111,8 +168,13 @@ void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t
     main_lines_ = static_cast<int>(lines_on_device_);
     main_clusters_ = static_cast<int>(clusters_on_device_);
     const MatchRange range{0, main_lines_, 0, main_clusters_, options_.use_grid};
+    // The launch reads the verdicts of the pieces holding [begin, end).
+    piece_events_.clear();
+    for (const FilterPiece& p : batch_.pieces) {
+      if (p.end > begin && p.begin < end) piece_events_.push_back(p.written);
+    }
     const auto wait = Clock::now();
-    match_.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_);
+    match_.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_, Stage::Match, &piece_events_);
     host_wait_s_ += seconds_since(wait);
     ++counters_.match_launches;
   } catch (const cl::Error& e) {
@@ -151,7 +213,6 @@ void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t
     core.commit_filtered(e, verdict(core, e, i - begin, i));
   }
   host_commit_s_ += seconds_since(start) - excluded;
-  prof_.harvest();
 }
 
 void OpenClBackend::update_boxes(const TrackerCore& core, Micros t_now, Micros t_last) {
@@ -206,7 +267,7 @@ void OpenClBackend::resolve_new_objects(const TrackerCore& core, const EventBatc
   delta_clusters_ = static_cast<int>(clusters_on_device_);
   const MatchRange range{main_lines_, delta_lines_, main_clusters_, delta_clusters_, false};
   const auto wait = Clock::now();
-  match_.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta);
+  match_.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta, &piece_events_);
   host_wait_s_ += seconds_since(wait);
   delta_cursor_ = 0;
   line_pending_ = line_boxes_.size();
@@ -244,6 +305,7 @@ MatchVerdict OpenClBackend::verdict(const TrackerCore& core, const Event& e, std
 }
 
 OpenClTiming OpenClBackend::timing() const {
+  prof_.harvest();  // the last batch's commands (all completed: their results were waited for)
   OpenClTiming t;
   t.filter_kernel_s = prof_.seconds(Stage::Filter);
   t.match_kernel_s = prof_.seconds(Stage::Match) + prof_.seconds(Stage::Delta);
@@ -252,6 +314,7 @@ OpenClTiming OpenClBackend::timing() const {
   t.host_commit_s = host_commit_s_;
   t.host_snapshot_s = host_snapshot_s_;
   t.host_wait_s = host_wait_s_;
+  t.host_match_s = host_match_s_;
   return t;
 }
 
@@ -269,6 +332,11 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
       {"host_tests_new_objects", c.host_tests_new_objects},
       {"host_new_object_tests", c.host_new_object_tests},
       {"filter_batches", c.filter_batches},
+      {"filter_pieces", c.filter_pieces},
+      {"match_min_events", static_cast<std::uint64_t>(match_min_)},
+      {"host_matched_microbatches", c.host_matched_microbatches},
+      {"host_matched_events", c.host_matched_events},
+      {"kernel_matched_events", c.kernel_matched_events},
       {"match_launches", c.match_launches},
       {"delta_launches", c.delta_launches},
       {"snapshot_epochs", c.snapshot_epochs},
@@ -281,6 +349,7 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
       {"time_host_commit_s", t.host_commit_s},
       {"time_host_snapshot_s", t.host_snapshot_s},
       {"time_host_wait_s", t.host_wait_s},
+      {"time_host_match_s", t.host_match_s},
   };
 }
 

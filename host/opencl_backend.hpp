@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,29 @@
 #include "host/filter_stage.hpp"
 #include "host/match_stage.hpp"
 #include "host/runtime.hpp"
+#include "reference/match_index.hpp"
 #include "tracker/backend.hpp"
 
 namespace pltrack::opencl {
 
 struct OpenClOptions {
+  // Microbatches with fewer filtered events than this are matched on the
+  // host (the reference's MatchIndex and the rule functions of
+  // tracker/match.hpp: the same verdicts by definition); the others by the
+  // match kernel. A count, never a time: the choice is deterministic.
+  // kAutoMatchMin: kCpuMatchMin on a CPU device, kGpuMatchMin on others
+  // (docs/opencl.md, "Host or kernel matching").
+  static constexpr std::size_t kAutoMatchMin = static_cast<std::size_t>(-1);
+  static constexpr std::size_t kNeverKernel = static_cast<std::size_t>(-2);  // every microbatch on the host
+  static constexpr std::size_t kCpuMatchMin = 1u << 20;
+  static constexpr std::size_t kGpuMatchMin = 256;
+  std::size_t match_min_events = kAutoMatchMin;
+  // The filter of a read chunk runs as pieces of at most this many events,
+  // each read back on its own (non-blocking): the host commits the first
+  // pieces while the device filters the later ones.
+  std::size_t filter_piece = 8192;
+  // Which filter kernels, and their tiles (empty: default_filter_layout of the device).
+  std::optional<FilterLayout> filter_layout;
   // Objects created inside a microbatch: when the events left in it can hit
   // (by a conservative box) at most this many times the new objects not yet
   // covered by a kernel result, the host tests those few; otherwise a delta
@@ -28,6 +47,10 @@ struct OpenClOptions {
 
 struct OpenClCounters {
   std::uint64_t filter_batches = 0;
+  std::uint64_t filter_pieces = 0;           // filter launches (pieces of read chunks)
+  std::uint64_t host_matched_microbatches = 0; // microbatches below match_min_events, matched on the host
+  std::uint64_t host_matched_events = 0;     // their filtered events
+  std::uint64_t kernel_matched_events = 0;   // filtered events of the microbatches matched by the kernel
   std::uint64_t match_launches = 0;          // main launches, one per microbatch
   std::uint64_t delta_launches = 0;          // launches for objects created inside a microbatch
   std::uint64_t snapshot_epochs = 0;         // snapshots rebuilt (one per tick interval with events)
@@ -46,6 +69,17 @@ struct OpenClTiming {
   double host_commit_s = 0;    // host time applying verdicts (steady_clock), delta launches excluded
   double host_snapshot_s = 0;  // host time building float records and the grid
   double host_wait_s = 0;      // host time blocked on the device (filter results, match launches + read-back)
+  double host_match_s = 0;     // host time in microbatches matched on the host (MatchIndex + commit)
+};
+
+// Wall time of microbatches by path and size (filtered events, powers of
+// two: bucket b holds counts in [2^b, 2^(b+1))), for the crossover of the
+// two paths (bench/bench_crossover). Reported only, never used to decide.
+struct MicrobatchCosts {
+  static constexpr int kBuckets = 24;
+  double seconds[2][kBuckets] = {};        // [0]: host-matched, [1]: kernel-matched
+  std::uint64_t microbatches[2][kBuckets] = {};
+  std::uint64_t events[2][kBuckets] = {};  // filtered events
 };
 
 class OpenClBackend final : public Backend {
@@ -59,6 +93,8 @@ class OpenClBackend final : public Backend {
   std::vector<BackendFigure> figures() const override;
 
   const OpenClCounters& counters() const { return counters_; }
+  const MicrobatchCosts& microbatch_costs() const { return costs_; }
+  std::size_t match_min_events() const { return match_min_; }
   OpenClTiming timing() const;
   const Runtime& runtime() const { return *runtime_; }
 
@@ -68,7 +104,9 @@ class OpenClBackend final : public Backend {
     int index;
   };
 
-  void wait_filter();
+  void wait_filter(std::size_t end);
+  void match_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
+  void match_with_kernel(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
   void sync_snapshot(const TrackerCore& core);
   void rebuild_grid();
   void update_boxes(const TrackerCore& core, Micros t_now, Micros t_last);
@@ -80,12 +118,17 @@ class OpenClBackend final : public Backend {
   SensorSize sensor_;
   Params params_;
   OpenClOptions options_;
-  cl::CommandQueue queue_;
+  std::size_t match_min_;  // options_.match_min_events resolved for the device
+  cl::CommandQueue queue_;        // filter pieces, in order
+  cl::CommandQueue match_queue_;  // match launches: they need only the pieces of their microbatch
   FilterStage filter_;
   MatchStage match_;
   DeviceBatch batch_;
-  Profiler prof_;
-  bool pass_ready_ = false;
+  mutable Profiler prof_;  // harvested when the device is idle (prepare, timing)
+  std::vector<cl::Event> piece_events_;  // the filter pieces the current microbatch's launches read
+  std::size_t pieces_ready_ = 0;  // batch_.pieces[0, pieces_ready_) are read back
+  MatchIndex index_;              // host-matched microbatches
+  std::vector<int> index_matches_;
 
   // The snapshot of the current tick interval: records and grid cells of
   // every object, appended as objects appear.
@@ -116,7 +159,8 @@ class OpenClBackend final : public Backend {
   std::vector<int> cluster_list_;
 
   OpenClCounters counters_;
-  double host_commit_s_ = 0, host_snapshot_s_ = 0, host_wait_s_ = 0;
+  MicrobatchCosts costs_;
+  double host_commit_s_ = 0, host_snapshot_s_ = 0, host_wait_s_ = 0, host_match_s_ = 0;
 };
 
 }  // namespace pltrack::opencl

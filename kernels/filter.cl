@@ -20,7 +20,9 @@
  * events in this batch (times are below 2^60 in magnitude, the host checks,
  * so a marked value, >= 2^61, is never a time); the update kernel clears it.
  * shared_types.h is prepended by the host. No work-group size is assumed:
- * every kernel is one work-item per element with a bounds check.
+ * every kernel is one work-item per element with a bounds check. A launch
+ * filters the piece [base, base + n) of the device batch (the host filters a
+ * read chunk piece after piece); pos and slot are indexed within the piece.
  */
 #pragma OPENCL FP_CONTRACT OFF
 
@@ -40,10 +42,13 @@ __kernel void pl_fill_i64(__global long* a, const uint n, const long value) {
 }
 
 __kernel void pl_histogram(__global const ushort* ex, __global const ushort* ey, __global const uchar* ep,
-                           const uint n, const uint width, const uint plane, __global uint* cnt,
+                           const uint n, const uint base, const uint width, const uint plane, __global uint* cnt,
                            __global uint* pos, __global long* sae) {
   const uint i = (uint)get_global_id(0);
   if (i >= n) return;
+  ex += base;
+  ey += base;
+  ep += base;
   const uint key = pl_key(ep[i], ex[i], ey[i], width, plane);
   const uint k = atomic_inc(&cnt[key]);
   pos[i] = k;
@@ -89,10 +94,13 @@ __kernel void pl_scan_apply(__global const uint* in, __global uint* out, const u
 }
 
 __kernel void pl_scatter(__global const ushort* ex, __global const ushort* ey, __global const uchar* ep,
-                         const uint n, const uint width, const uint plane, __global const uint* off,
-                         __global const uint* pos, __global uint* slot) {
+                         const uint n, const uint base, const uint width, const uint plane,
+                         __global const uint* off, __global const uint* pos, __global uint* slot) {
   const uint i = (uint)get_global_id(0);
   if (i >= n) return;
+  ex += base;
+  ey += base;
+  ep += base;
   const uint key = pl_key(ep[i], ex[i], ey[i], width, plane);
   slot[off[key] + pos[i]] = i;
 }
@@ -114,10 +122,14 @@ inline void pl_sift_down(__global uint* s, uint root, const uint len) {
  * insertion sort for short segments, heap sort (O(n log n), no recursion)
  * for bursts at one pixel. */
 __kernel void pl_sort_segments(__global const ushort* ex, __global const ushort* ey, __global const uchar* ep,
-                               const uint n, const uint width, const uint plane, __global const uint* off,
-                               __global const uint* cnt, __global const uint* pos, __global uint* slot) {
+                               const uint n, const uint base, const uint width, const uint plane,
+                               __global const uint* off, __global const uint* cnt, __global const uint* pos,
+                               __global uint* slot) {
   const uint i = (uint)get_global_id(0);
   if (i >= n || pos[i] != 0) return;
+  ex += base;
+  ey += base;
+  ep += base;
   const uint key = pl_key(ep[i], ex[i], ey[i], width, plane);
   const uint len = cnt[key];
   if (len < 2) return;
@@ -162,13 +174,18 @@ inline long pl_last_before(__global const long* t, __global const uint* off, __g
 }
 
 __kernel void pl_filter_verdict(__global const long* t, __global const ushort* ex, __global const ushort* ey,
-                                __global const uchar* ep, const uint n, const uint width, const uint height,
-                                const uint plane, __global const long* sae, __global const uint* off,
-                                __global const uint* cnt, __global const uint* slot, const long refractory_same,
-                                const long refractory_opposite, const long max_age, const int radius,
-                                const int min_count, __global uchar* pass) {
+                                __global const uchar* ep, const uint n, const uint base, const uint width,
+                                const uint height, const uint plane, __global const long* sae,
+                                __global const uint* off, __global const uint* cnt, __global const uint* slot,
+                                const long refractory_same, const long refractory_opposite, const long max_age,
+                                const int radius, const int min_count, __global uchar* pass) {
   const uint i = (uint)get_global_id(0);
   if (i >= n) return;
+  t += base;
+  ex += base;
+  ey += base;
+  ep += base;
+  pass += base;
   const int x = ex[i], y = ey[i];
   const uint p = ep[i];
   const long ti = t[i];
@@ -193,11 +210,192 @@ __kernel void pl_filter_verdict(__global const long* t, __global const ushort* e
 /* After the verdicts: the last event of each cell writes its time (which
  * also clears the cell's mark). */
 __kernel void pl_sae_update(__global const long* t, __global const ushort* ex, __global const ushort* ey,
-                            __global const uchar* ep, const uint n, const uint width, const uint plane,
-                            __global const uint* off, __global const uint* cnt, __global const uint* slot,
-                            __global long* sae) {
+                            __global const uchar* ep, const uint n, const uint base, const uint width,
+                            const uint plane, __global const uint* off, __global const uint* cnt,
+                            __global const uint* slot, __global long* sae) {
   const uint i = (uint)get_global_id(0);
   if (i >= n) return;
+  t += base;
+  ex += base;
+  ey += base;
+  ep += base;
   const uint key = pl_key(ep[i], ex[i], ey[i], width, plane);
   if (slot[off[key] + cnt[key] - 1] == i) sae[key] = t[i];
+}
+
+/* ---- Tile filter: the same verdicts for devices with few fast cores ----
+ *
+ * The sensor is cut into tiles of 2^ts_log2 pixels square; one work-item per
+ * tile walks, in stream order, every event of the piece whose pixel lies in
+ * its tile or within `radius` of it (the halo). Two surfaces: `work` is the
+ * current one, `frozen` the one as it was before the piece (unchanged during
+ * pl_tile_filter). A tile reads and writes its own cells in `work` (no other
+ * work-item touches them), and keeps the cells of its halo in its scratch
+ * region, copied from `frozen` and updated by the halo events it walks. So
+ * every event of the tile is judged against the surfaces just before it: an
+ * earlier event that wrote a cell of its window lies in the tile or its halo,
+ * and the work-item saw it first. pl_tile_writeback then brings `frozen` up
+ * to date (each tile writes its own events' cells), so both are equal
+ * between pieces. The per-tile lists come from a blocked counting sort
+ * (count per block and tile, exclusive scan, scatter): stable, so each list
+ * is in stream order, with no atomics. Integer arithmetic only.
+ *   pl_tile_count      one work-item per block of `blk` events: counts[tile * nblocks + block]
+ *   (scan)             exclusive prefix sum of counts, tile-major
+ *   pl_tile_scatter    each block writes its events into their tiles' lists
+ *   pl_tile_filter     one work-item per tile: verdicts of the tile's events
+ *   pl_tile_writeback  one work-item per tile: the tile's events into `frozen`
+ * After pl_tile_scatter, off[t * nblocks + nblocks - 1] is the end of tile
+ * t's list (each block's cursor moved to the start of the next block's).
+ * A list entry carries the event itself (PlTileEvent), so that the per-tile
+ * walks read their events sequentially. */
+
+typedef struct {
+  long t;
+  ushort x, y;
+  uint ip; /* batch index within the piece (bits 0..30) and polarity (bit 31) */
+} PlTileEvent; /* 16 bytes */
+
+/* The tiles whose region (tile plus halo) holds coordinate v: [lo, hi]. */
+inline int pl_tile_lo(const int v, const int radius, const int sh) { return max(0, v - radius) >> sh; }
+inline int pl_tile_hi(const int v, const int radius, const int sh, const int n) { return min((v + radius) >> sh, n - 1); }
+
+__kernel void pl_tile_count(__global const ushort* ex, __global const ushort* ey, const uint n, const uint base,
+                            const int ts_log2, const int radius, const int tw, const int th, const uint blk,
+                            const uint nblocks, __global uint* counts) {
+  const uint b = (uint)get_global_id(0);
+  if (b >= nblocks) return;
+  ex += base;
+  ey += base;
+  const uint ntiles = (uint)(tw * th);
+  for (uint q = 0; q < ntiles; ++q) counts[q * nblocks + b] = 0;
+  const uint i1 = min(n, (b + 1) * blk);
+  for (uint i = b * blk; i < i1; ++i) {
+    const int x = ex[i], y = ey[i];
+    const int x0 = pl_tile_lo(x, radius, ts_log2), x1 = pl_tile_hi(x, radius, ts_log2, tw);
+    const int y0 = pl_tile_lo(y, radius, ts_log2), y1 = pl_tile_hi(y, radius, ts_log2, th);
+    for (int ty = y0; ty <= y1; ++ty) {
+      for (int tx = x0; tx <= x1; ++tx) ++counts[(uint)(ty * tw + tx) * nblocks + b];
+    }
+  }
+}
+
+__kernel void pl_tile_scatter(__global const long* t, __global const ushort* ex, __global const ushort* ey,
+                              __global const uchar* ep, const uint n, const uint base, const int ts_log2,
+                              const int radius, const int tw, const int th, const uint blk, const uint nblocks,
+                              __global uint* off, __global PlTileEvent* list) {
+  const uint b = (uint)get_global_id(0);
+  if (b >= nblocks) return;
+  t += base;
+  ex += base;
+  ey += base;
+  ep += base;
+  const uint i1 = min(n, (b + 1) * blk);
+  for (uint i = b * blk; i < i1; ++i) {
+    PlTileEvent e;
+    e.t = t[i];
+    e.x = ex[i];
+    e.y = ey[i];
+    e.ip = i | ((uint)ep[i] << 31);
+    const int x = e.x, y = e.y;
+    const int x0 = pl_tile_lo(x, radius, ts_log2), x1 = pl_tile_hi(x, radius, ts_log2, tw);
+    const int y0 = pl_tile_lo(y, radius, ts_log2), y1 = pl_tile_hi(y, radius, ts_log2, th);
+    for (int ty = y0; ty <= y1; ++ty) {
+      for (int tx = x0; tx <= x1; ++tx) list[off[(uint)(ty * tw + tx) * nblocks + b]++] = e;
+    }
+  }
+}
+
+__kernel void pl_tile_filter(const uint base, const uint width, const uint height, const uint plane,
+                             __global long* work, __global const long* frozen, const int ts_log2, const int radius,
+                             const int tw, const int th, const uint nblocks, __global const uint* off,
+                             __global const PlTileEvent* list, __global long* scratch,
+                             const long refractory_same, const long refractory_opposite, const long max_age,
+                             const int min_count, __global uchar* pass) {
+  const uint tile = (uint)get_global_id(0);
+  if (tile >= (uint)(tw * th)) return;
+  const uint end = off[tile * nblocks + nblocks - 1];
+  const uint start = tile == 0 ? 0 : off[(tile - 1) * nblocks + nblocks - 1];
+  if (start == end) return;
+  pass += base;
+  const int ts = 1 << ts_log2;
+  const int tx = (int)(tile % (uint)tw), ty = (int)(tile / (uint)tw);
+  const int x_lo = tx * ts, x_hi = min(x_lo + ts, (int)width); /* the tile: [x_lo, x_hi) x [y_lo, y_hi) */
+  const int y_lo = ty * ts, y_hi = min(y_lo + ts, (int)height);
+  const int ox = x_lo - radius, oy = y_lo - radius; /* origin of the region */
+  const int ew = ts + 2 * radius;
+  const uint area = (uint)(ew * ew);
+  __global long* sv = scratch + (size_t)tile * 2 * area;
+  /* The halo (region cells inside the sensor, outside the tile) from `frozen`. */
+  const int rx0 = max(0, ox), rx1 = min((int)width, x_lo + ts + radius);
+  const int ry0 = max(0, oy), ry1 = min((int)height, y_lo + ts + radius);
+  for (uint p = 0; p < 2; ++p) {
+    for (int y = ry0; y < ry1; ++y) {
+      const int inside_row = y >= y_lo && y < y_hi;
+      for (int x = rx0; x < rx1; ++x) {
+        if (inside_row && x >= x_lo && x < x_hi) {
+          x = x_hi - 1; /* skip the tile's own cells */
+          continue;
+        }
+        sv[p * area + (uint)((y - oy) * ew + (x - ox))] = frozen[p * plane + (uint)y * width + (uint)x];
+      }
+    }
+  }
+  for (uint k = start; k < end; ++k) {
+    const PlTileEvent e = list[k];
+    const int x = e.x, y = e.y;
+    const uint p = e.ip >> 31, i = e.ip & 0x7fffffffu;
+    const long ti = e.t;
+    if (x >= x_lo && x < x_hi && y >= y_lo && y < y_hi) {
+      const uint cell = (uint)y * width + (uint)x;
+      __global long* same = work + p * plane;
+      uchar ok = 0;
+      if (ti - same[cell] >= refractory_same && ti - work[(1u - p) * plane + cell] >= refractory_opposite) {
+        const int x0 = max(0, x - radius), x1 = min((int)width - 1, x + radius);
+        const int y0 = max(0, y - radius), y1 = min((int)height - 1, y + radius);
+        const long oldest = ti - max_age;
+        int count = 0;
+        if (x0 >= x_lo && x1 < x_hi && y0 >= y_lo && y1 < y_hi) {
+          /* The whole window in the tile: every cell from `work`, no branch. */
+          for (int yy = y0; yy <= y1; ++yy) {
+            __global const long* row = same + (uint)yy * width;
+            for (int xx = x0; xx <= x1; ++xx) count += row[xx] >= oldest ? 1 : 0;
+          }
+        } else {
+          __global const long* own = sv + p * area;
+          for (int yy = y0; yy <= y1; ++yy) {
+            const int row_in = yy >= y_lo && yy < y_hi;
+            for (int xx = x0; xx <= x1; ++xx) {
+              const long v = row_in && xx >= x_lo && xx < x_hi ? same[(uint)yy * width + (uint)xx]
+                                                               : own[(uint)((yy - oy) * ew + (xx - ox))];
+              count += v >= oldest ? 1 : 0;
+            }
+          }
+        }
+        count -= same[cell] >= oldest ? 1 : 0; /* the event's own cell is not a neighbour */
+        ok = count >= min_count ? 1 : 0;
+      }
+      pass[i] = ok;
+      same[cell] = ti;
+    } else {
+      sv[p * area + (uint)((y - oy) * ew + (x - ox))] = ti;
+    }
+  }
+}
+
+__kernel void pl_tile_writeback(const uint width, const uint height, const uint plane, const int ts_log2,
+                                const int tw, const int th, const uint nblocks, __global const uint* off,
+                                __global const PlTileEvent* list, __global long* frozen) {
+  const uint tile = (uint)get_global_id(0);
+  if (tile >= (uint)(tw * th)) return;
+  const uint end = off[tile * nblocks + nblocks - 1];
+  const uint start = tile == 0 ? 0 : off[(tile - 1) * nblocks + nblocks - 1];
+  const int ts = 1 << ts_log2;
+  const int tx = (int)(tile % (uint)tw), ty = (int)(tile / (uint)tw);
+  const int x_lo = tx * ts, x_hi = min(x_lo + ts, (int)width);
+  const int y_lo = ty * ts, y_hi = min(y_lo + ts, (int)height);
+  for (uint k = start; k < end; ++k) {
+    const PlTileEvent e = list[k];
+    const int x = e.x, y = e.y;
+    if (x >= x_lo && x < x_hi && y >= y_lo && y < y_hi) frozen[(e.ip >> 31) * plane + (uint)y * width + (uint)x] = e.t;
+  }
 }

@@ -43,7 +43,15 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSiz
       ro.kernels_dir = options_.kernels_dir;
       opencl_runtime_ = opencl::make_runtime(ro);
     }
-    return std::make_unique<opencl::OpenClBackend>(opencl_runtime_, sensor, params);
+    opencl::OpenClOptions oo;
+    if (options_.opencl_match_min >= 0) oo.match_min_events = static_cast<std::size_t>(options_.opencl_match_min);
+    if (options_.opencl_filter_piece > 0) oo.filter_piece = options_.opencl_filter_piece;
+    if (options_.opencl_filter_kernels >= 0) {
+      opencl::FilterLayout layout = opencl::default_filter_layout(opencl_runtime_->device());
+      layout.kernels = options_.opencl_filter_kernels == 0 ? opencl::FilterKernels::Events : opencl::FilterKernels::Tiles;
+      oo.filter_layout = layout;
+    }
+    return std::make_unique<opencl::OpenClBackend>(opencl_runtime_, sensor, params, oo);
   }
 #endif
   std::string list;

@@ -21,6 +21,11 @@ struct BackendOptions {
   int threads = 0;          // tbb backend: worker threads (0: every hardware thread)
   int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
+  // OpenCL: microbatches with fewer filtered events are matched on the host
+  // (-1: the device's default, docs/opencl.md; 0: every one by the kernel).
+  long long opencl_match_min = -1;
+  std::size_t opencl_filter_piece = 0;  // OpenCL: events per filter launch (0: the default)
+  int opencl_filter_kernels = -1;       // OpenCL: 0 per event, 1 per tile (-1: the device's default)
 };
 
 class BackendFactory {

@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
 # Throughput of the reference and opencl backends side by side (events/s,
 # median of 5 runs, batch sizes 256 .. 1,000,000) on davis346_apriltag.txt and
-# long simulated streams, with the opencl time split. Prints a Markdown table
-# at the end; the raw Google Benchmark JSON goes to build-bench/bench_backends.json.
+# long simulated streams, with the opencl time split. Prints Markdown tables
+# at the end (the medians with ratios to the reference; the crossover of host
+# and kernel matching per microbatch size); the raw Google Benchmark JSON goes
+# to build-bench/bench_backends.json.
 #
-#   scripts/bench-backends.sh [--long FILE.bin]... [--build DIR]
+#   scripts/bench-backends.sh [--long FILE.bin]... [--build DIR] [--batches N,N,...] [--before]
+#                             [--filter REGEX]
 #   default long streams: pltrack simulate powerline-flight --duration 20 and
-#   dense-64 --duration 5 (seed 1)
+#   dense-64 --duration 5 (seed 1); --before adds the opencl design before
+#   issue 10 (opencl-before); --filter: Google Benchmark's --benchmark_filter
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-bench
 longs=()
+extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --long) longs+=(--long "$2"); shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR]" >&2; exit 2 ;;
+    --batches) extra+=(--batches "$2"); shift 2 ;;
+    --before) extra+=(--before); shift ;;
+    --filter) extra+=(--benchmark_filter="$2"); shift 2 ;;
+    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR] [--batches N,N,...] [--before] [--filter REGEX]" >&2
+       exit 2 ;;
   esac
 done
 if [ -f "$build/CMakeCache.txt" ]; then
@@ -35,5 +44,5 @@ fi
 "$build/pltrack" devices || true
 echo "machine: $(nproc) hardware threads, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "load before the run: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$build/bench/bench_backends" "${longs[@]}" --benchmark_color=false \
+"$build/bench/bench_backends" "${longs[@]}" "${extra[@]}" --benchmark_color=false \
   --benchmark_out="$build/bench_backends.json" --benchmark_out_format=json

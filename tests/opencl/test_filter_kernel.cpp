@@ -21,12 +21,14 @@ struct FilterCase {
   Params params;
 };
 
-// Runs `stream` through the kernels in batches of `batch` events and through
-// the reference SaeFilter; expects equal verdicts and equal surfaces.
-void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, const EventBatch& stream, std::size_t batch,
-                            const std::string& what) {
+// Runs `stream` through the kernels in batches of `batch` events (each
+// filtered in pieces of `piece` events) and through the reference
+// SaeFilter; expects equal verdicts and equal surfaces.
+void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc, const EventBatch& stream,
+                                 std::size_t batch, const std::string& what, const opencl::FilterLayout& layout,
+                                 std::size_t piece) {
   const cl::CommandQueue q(rt.context(), rt.device());
-  FilterStage stage(rt, q, fc.sensor, FilterParams::from(fc.params));
+  FilterStage stage(rt, q, fc.sensor, FilterParams::from(fc.params), layout);
   SaeFilter ref(fc.sensor, fc.params);
   DeviceBatch db;
   Profiler prof;
@@ -34,7 +36,8 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
   for (std::size_t b = 0; b < stream.size(); b += batch) {
     EventBatch part;
     for (std::size_t i = b; i < std::min(stream.size(), b + batch); ++i) part.push_back(stream[i]);
-    stage.enqueue(part, db, prof);
+    stage.enqueue(part, db, prof, piece);
+    EXPECT_EQ(db.pieces.size(), part.size() <= piece ? 1 : (part.size() + piece - 1) / piece) << what;
     db.pass_ready.wait();
     for (std::size_t i = 0; i < part.size(); ++i) {
       const bool expect = ref.process(part[i]);
@@ -61,6 +64,35 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
   // A test that passes everything or nothing would prove little.
   EXPECT_GT(passed, 0u) << what;
   EXPECT_LT(passed, stream.size()) << what;
+}
+
+// Both filter kernels (per event, per tile), whole batches and pieces of a
+// batch, tiles smaller than the window (an event in up to 9 tile regions),
+// one event per block, and the work-group sizes 1 and 64.
+void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, const EventBatch& stream, std::size_t batch,
+                            const std::string& what) {
+  using opencl::FilterKernels;
+  const std::size_t whole = static_cast<std::size_t>(-1);
+  const std::size_t small = stream.size() <= 60000 ? 7 : 333;
+  struct Variant {
+    const char* name;
+    opencl::FilterLayout layout;
+    std::size_t piece;
+  };
+  const Variant variants[] = {
+      {"events", {FilterKernels::Events, 32, 512, 64}, whole},
+      {"events, small pieces", {FilterKernels::Events, 32, 512, 64}, small},
+      {"tiles 64, work-groups of 1, pieces of 4096", {FilterKernels::Tiles, 64, 512, 1}, 4096},
+      {"tiles 4, blocks of 3, small pieces", {FilterKernels::Tiles, 4, 3, 64}, small},
+      {"tiles 1, blocks of 1, whole", {FilterKernels::Tiles, 1, 1, 64}, whole},
+  };
+  const bool large = fc.sensor.width * fc.sensor.height > 100000;
+  for (Variant v : variants) {
+    if (batch <= 7 && v.piece != whole) continue;
+    if (large && v.layout.tile_px == 4) v.layout.tile_px = 16;  // 57,600 tiles of 4 px per launch: slow  // pieces of a batch of one or seven: covered by the whole ones
+    if (v.layout.tile_px == 1 && fc.sensor.width * fc.sensor.height > 10000) continue;  // 25 regions per event
+    expect_filter_identity_with(rt, fc, stream, batch, what + " (" + v.name + ")", v.layout, v.piece);
+  }
 }
 
 // Events with time steps drawn from `steps` (0 = equal timestamps), pixels
@@ -271,7 +303,7 @@ TEST(OpenClFilter, SegmentSortKernel) {
   };
   cl::Buffer bx = buf(x), by = buf(y), bp = buf(p), boff = buf(off), bcnt = buf(cnt), bpos = buf(pos), bslot = buf(slot);
   opencl::KernelFn sort(rt->program(), "pl_sort_segments", rt->device());
-  sort.set_args(bx, by, bp, static_cast<cl_uint>(n), width, plane, boff, bcnt, bpos, bslot);
+  sort.set_args(bx, by, bp, static_cast<cl_uint>(n), cl_uint{0}, width, plane, boff, bcnt, bpos, bslot);
   opencl::Profiler prof;
   opencl::launch(q, sort, n, opencl::Stage::Filter, prof);
   q.enqueueReadBuffer(bslot, CL_TRUE, 0, n * sizeof(std::uint32_t), slot.data());

@@ -38,10 +38,11 @@ struct RunOutput {
 };
 
 RunOutput run_file(const std::string& input, const std::string& backend, std::size_t batch, const test::TempDir& tmp,
-                   const Params& params = {}) {
+                   const Params& params = {}, const BackendOptions& backend_options = {}) {
   TrackOptions o;
   o.input = input;
   o.backend = backend;
+  o.backend_options = backend_options;
   o.batch = batch;
   o.params = params;
   o.tracks_path = tmp.file("tracks-" + backend + ".csv");
@@ -61,9 +62,10 @@ RunOutput run_file(const std::string& input, const std::string& backend, std::si
 // Expects byte-identical outputs; returns the opencl run's members.
 std::map<std::string, std::string> expect_identical_file(const std::string& input, std::size_t batch,
                                                          const std::string& what, const test::TempDir& tmp,
-                                                         const Params& params = {}) {
+                                                         const Params& params = {},
+                                                         const BackendOptions& backend_options = {}) {
   const RunOutput ref = run_file(input, "reference", batch, tmp, params);
-  const RunOutput ocl = run_file(input, "opencl", batch, tmp, params);
+  const RunOutput ocl = run_file(input, "opencl", batch, tmp, params, backend_options);
   EXPECT_EQ(ocl.all.at("backend"), "\"opencl\"");
   EXPECT_TRUE(ref.tracks == ocl.tracks) << what << ": tracks CSV differs (" << ref.tracks.size() << " vs "
                                         << ocl.tracks.size() << " bytes)";
@@ -141,7 +143,12 @@ TEST(OpenClIdentity, AprilTagNeedsFewHostDecisions) {
   PLTRACK_REQUIRE_OPENCL(rt);
   PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
   test::TempDir tmp;
-  const auto m = expect_identical_file(test::data_file("davis346_apriltag.txt"), 1 << 16, "apriltag default batch", tmp);
+  // Every microbatch on the kernel path (a CPU device matches them on the
+  // host by default): the kernels' own share of host decisions.
+  BackendOptions bo;
+  bo.opencl_match_min = 0;
+  const auto m =
+      expect_identical_file(test::data_file("davis346_apriltag.txt"), 1 << 16, "apriltag default batch", tmp, {}, bo);
   const double events = std::stod(m.at("events"));
   const double confirmations = std::stod(m.at("host_confirmations"));
   const double new_objects = std::stod(m.at("host_tests_new_objects"));
@@ -230,6 +237,111 @@ TEST(OpenClIdentity, SyntheticLinesManySeedsAndParameters) {
     tracks_seen += std::count(ref.second.begin(), ref.second.end(), '\n');
   }
   EXPECT_GT(tracks_seen, 20u) << "the synthetic streams must produce tracks, or the test proves little";
+}
+
+// The first n events of a file, in memory.
+EventBatch load_prefix(const std::string& path, std::size_t n, SensorSize& sensor) {
+  auto r = io::open_events(path);
+  sensor = r->sensor();
+  EventBatch all, b;
+  while (all.size() < n && r->next_batch(b, std::min<std::size_t>(n - all.size(), 65536))) {
+    for (std::size_t i = 0; i < b.size(); ++i) all.push_back(b[i]);
+  }
+  return all;
+}
+
+struct PathRun {
+  std::string labels, tracks;
+  opencl::OpenClCounters counters;
+};
+
+PathRun run_paths(const EventBatch& s, SensorSize sensor, const Params& p, const opencl::OpenClOptions& oo,
+                  const std::shared_ptr<const opencl::Runtime>& rt, std::size_t batch, std::size_t push) {
+  Capture cap;
+  auto owned = std::make_unique<opencl::OpenClBackend>(rt, sensor, p, oo);
+  const opencl::OpenClBackend& backend = *owned;
+  Tracker tr(sensor, p, std::move(owned), &cap, batch);
+  for (std::size_t b = 0; b < s.size(); b += push) {
+    EventBatch part;
+    for (std::size_t i = b; i < std::min(s.size(), b + push); ++i) part.push_back(s[i]);
+    tr.push(part);
+  }
+  tr.finish();
+  return {cap.labels, cap.tracks, backend.counters()};
+}
+
+// Every way the backend can produce a verdict, on real events: microbatches
+// matched on the host (MatchIndex) or by the kernel, or some of each (the
+// threshold in between); the per-event and the per-tile filter kernels; the
+// filter of a read chunk as one piece or many (pieces of one event
+// included), so that match launches wait for the pieces they read while
+// later pieces are still filtering. Every case must give the reference's
+// labels and tracks, and each path must have run where it was asked to.
+TEST(OpenClIdentity, EveryPathEveryBatchSize) {
+  PLTRACK_REQUIRE_OPENCL(rt);
+  PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
+  using opencl::FilterKernels;
+  using opencl::OpenClOptions;
+  const Params p;
+  SensorSize sensor;
+  const EventBatch full = load_prefix(test::data_file("davis346_apriltag.txt"), 1u << 30, sensor);
+  ASSERT_GT(full.size(), 500000u);
+  struct Case {
+    const char* name;
+    std::size_t match_min;  // 0: every microbatch by the kernel; kNeverKernel: every one on the host
+    FilterKernels kernels;
+    int tile_px;
+    std::size_t piece;  // 0: the read chunk as one piece
+  };
+  const std::size_t never = OpenClOptions::kNeverKernel;
+  const Case cases[] = {
+      {"kernel matching, per-event filter, one piece", 0, FilterKernels::Events, 32, 0},
+      {"kernel matching, tile filter, pieces of 4096", 0, FilterKernels::Tiles, 64, 4096},
+      {"host matching, tile filter, pieces of 7 (333)", never, FilterKernels::Tiles, 8, 7},
+      {"host matching, per-event filter, pieces of 1 (333)", never, FilterKernels::Events, 32, 1},
+      {"both, tile filter, pieces of 1000", 0, FilterKernels::Tiles, 16, 1000},  // match_min set per batch below
+  };
+  for (const std::size_t batch : kBatchSizes) {
+    // One microbatch per event or per seven: a shorter prefix.
+    const std::size_t n = batch == 1 ? 6000 : batch == 7 ? 20000 : full.size();
+    EventBatch s;
+    for (std::size_t i = 0; i < n; ++i) s.push_back(full[i]);
+    const std::size_t push = batch == 1000000 ? 1000000 : 4099;  // input batches that cut microbatches
+    const auto ref = run_stream(s, sensor, p, std::make_unique<ReferenceBackend>(sensor, p), batch, push);
+    if (n == full.size()) {
+      ASSERT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 0) << "the prefix must produce tracks";
+    }
+    for (const Case& c : cases) {
+      if (batch == 1 && c.piece == 1 && c.match_min == 0) continue;
+      OpenClOptions oo;
+      oo.match_min_events = c.match_min;
+      const bool both = c.match_min == 0 && c.piece == 1000;
+      // In between: microbatches hold up to `batch` filtered events (an
+      // AprilTag tick interval about 2,000).
+      if (both) oo.match_min_events = batch == 1 ? 1 : batch == 7 ? 4 : 1500;
+      oo.filter_layout = opencl::FilterLayout{c.kernels, c.tile_px, 256, 1};
+      // Pieces of one or seven events on the short prefixes; 333 on the whole recording.
+      const std::size_t piece = c.piece == 0 ? static_cast<std::size_t>(-1) : c.piece < 100 && n == full.size() ? 333 : c.piece;
+      oo.filter_piece = piece;
+      const std::string what = std::string(c.name) + ", batch " + std::to_string(batch);
+      SCOPED_TRACE(what);
+      const PathRun r = run_paths(s, sensor, p, oo, rt, batch, push);
+      EXPECT_TRUE(r.labels == ref.first) << what << ": labels differ";
+      EXPECT_TRUE(r.tracks == ref.second) << what << ": tracks differ";
+      const opencl::OpenClCounters& k = r.counters;
+      if (c.match_min == never) {
+        EXPECT_EQ(k.match_launches, 0u) << what;
+        EXPECT_GT(k.host_matched_events, 0u) << what;
+      } else if (!both) {
+        EXPECT_EQ(k.host_matched_microbatches, 0u) << what;
+        EXPECT_GT(k.match_launches, 0u) << what;
+      } else if (batch != 1) {  // batch 1: a microbatch holds one filtered event at most
+        EXPECT_GT(k.match_launches, 0u) << what;
+        EXPECT_GT(k.host_matched_microbatches, 0u) << what;
+      }
+      EXPECT_GE(k.filter_pieces, piece >= n ? 1 : (n + piece - 1) / piece) << what;
+    }
+  }
 }
 
 TEST(OpenClIdentity, HostOnlyPolicyGivesTheSameBytes) {
