@@ -135,6 +135,12 @@ TEST(OpenClIdentity, EverySharedRecordingEveryBatchSize) {
       if (batch == 7) input = prefix_file(f, 40000, tmp, "prefix");
       SCOPED_TRACE(name + " batch " + std::to_string(batch));
       expect_identical_file(input, batch, name + " batch " + std::to_string(batch), tmp);
+      if (batch >= 4096) {  // the match kernel too (a CPU device matches on the host by default)
+        BackendOptions kernel;
+        kernel.opencl_match_min = 0;
+        expect_identical_file(input, batch, name + " batch " + std::to_string(batch) + " kernel matching", tmp, {},
+                              kernel);
+      }
     }
   }
 }
@@ -188,6 +194,9 @@ TEST(OpenClIdentity, SimulatedScenariosManySeeds) {
                                  std::to_string(batch) + " preset " + preset;
         SCOPED_TRACE(what);
         expect_identical_file(so.events_path, batch, what, tmp, preset_params(preset));
+        BackendOptions kernel;  // and every microbatch by the match kernel
+        kernel.opencl_match_min = 0;
+        expect_identical_file(so.events_path, batch, what + " kernel matching", tmp, preset_params(preset), kernel);
       }
     }
   }
@@ -234,6 +243,12 @@ TEST(OpenClIdentity, SyntheticLinesManySeedsAndParameters) {
     const auto ocl = run_stream(s, so.sensor, p, std::make_unique<opencl::OpenClBackend>(rt, so.sensor, p), batch, push);
     EXPECT_TRUE(ref.first == ocl.first) << "labels differ, seed " << seed;
     EXPECT_TRUE(ref.second == ocl.second) << "tracks differ, seed " << seed;
+    opencl::OpenClOptions kernel;  // every microbatch by the match kernel
+    kernel.match_min_events = 0;
+    const auto ock =
+        run_stream(s, so.sensor, p, std::make_unique<opencl::OpenClBackend>(rt, so.sensor, p, kernel), batch, push);
+    EXPECT_TRUE(ref.first == ock.first) << "labels differ, kernel matching, seed " << seed;
+    EXPECT_TRUE(ref.second == ock.second) << "tracks differ, kernel matching, seed " << seed;
     tracks_seen += std::count(ref.second.begin(), ref.second.end(), '\n');
   }
   EXPECT_GT(tracks_seen, 20u) << "the synthetic streams must produce tracks, or the test proves little";
@@ -357,6 +372,7 @@ TEST(OpenClIdentity, HostOnlyPolicyGivesTheSameBytes) {
     opencl::OpenClOptions oo;
     oo.host_hits_max = hits;
     oo.use_grid = grid;
+    oo.match_min_events = 0;  // the policies are the kernel path's
     const auto ocl =
         run_stream(s, so.sensor, p, std::make_unique<opencl::OpenClBackend>(rt, so.sensor, p, oo), 1 << 16, 1 << 16);
     EXPECT_TRUE(ref.first == ocl.first) << "host_hits_max " << hits << " grid " << grid;
