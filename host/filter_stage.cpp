@@ -18,7 +18,6 @@ FilterLayout default_filter_layout(const cl::Device& device) {
   FilterLayout l;
   if ((device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0) {
     l.kernels = FilterKernels::Tiles;
-    l.tile_local = 1;
     l.tile_px = 64;
   }
   return l;
@@ -70,16 +69,19 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
     tiles_ = static_cast<std::uint32_t>(tw_ * th_);
     area_ = static_cast<std::uint32_t>(side * side);
     per_event_ = static_cast<std::uint32_t>(per_axis * per_axis);
-    const std::size_t cap = layout_.tile_local;
+    // Work-groups of up to tile_local work-items, but about 32 of them at
+    // most: PoCL runs a work-group on one thread, and each costs a few us.
+    std::size_t cap = 1;
+    while (cap * 2 <= layout_.tile_local && cap * 2 * 32 <= tiles_) cap *= 2;
     tile_count_ = KernelFn(prog, "pl_tile_count", dev, cap);
     tile_scatter_ = KernelFn(prog, "pl_tile_scatter", dev, cap);
     tile_filter_ = KernelFn(prog, "pl_tile_filter", dev, cap);
-    tile_writeback_ = KernelFn(prog, "pl_tile_writeback", dev, cap);
+    tile_capture_ = KernelFn(prog, "pl_tile_capture", dev, cap);
     while ((1 << ts_log2_) < ts) ++ts_log2_;
+    // Every tile's halo copy starts as the surfaces do: "never".
     scratch_ = cl::Buffer(context_, CL_MEM_READ_WRITE, static_cast<std::size_t>(cells) * sizeof(cl_long));
-    frozen_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
-    fill_i64_.set_args(frozen_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
-    launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+    fill_i64_.set_args(scratch_, static_cast<cl_uint>(cells), static_cast<cl_long>(kNever));
+    launch(queue_, fill_i64_, static_cast<std::size_t>(cells), Stage::Filter, setup);
   }
   queue_.finish();
 }
@@ -116,7 +118,8 @@ void FilterStage::scan(const cl::Buffer& in, const cl::Buffer& out, std::uint32_
   }
 }
 
-void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& prof, std::size_t piece) {
+void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& prof, std::size_t piece,
+                          std::size_t first_piece) {
   const std::size_t n = events.size();
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("OpenCL filter: batch too large");
   // The kernels mark surface cells with 2^62 (filter.cl): times must stay
@@ -126,6 +129,7 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
     throw std::invalid_argument("OpenCL filter: event times beyond +-2^60 us");
   }
   if (piece == 0) piece = 1;
+  if (first_piece == 0 || first_piece > piece) first_piece = piece;
   const std::size_t largest = std::min(n, piece);
   b.n = n;
   b.t.ensure(context_, n * sizeof(cl_long));
@@ -146,9 +150,11 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   write_async(queue_, b.x.get(), events.x, 0, n, prof);
   write_async(queue_, b.y.get(), events.y, 0, n, prof);
   write_async(queue_, b.p.get(), events.p, 0, n, prof);
-  for (std::size_t begin = 0; begin < n; begin += piece) {
-    if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, std::min(n, begin + piece), prof);
-    else filter_piece_tiles(b, begin, std::min(n, begin + piece), prof);
+  for (std::size_t begin = 0; begin < n;) {
+    const std::size_t end = std::min(n, begin + (begin == 0 ? first_piece : piece));
+    if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
+    else filter_piece_tiles(b, begin, end, prof);
+    begin = end;
   }
   b.pass_ready = b.pieces.back().read;
 }
@@ -214,13 +220,13 @@ void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::siz
   FilterPiece fp;
   fp.begin = begin;
   fp.end = end;
-  tile_filter_.set_args(base, width, height, plane_, sae_, frozen_, sh, r, tw, th, nblocks, counts_.get(), list_.get(), scratch_,
+  tile_filter_.set_args(base, width, height, plane_, sae_, sh, r, tw, th, nblocks, counts_.get(), list_.get(), scratch_,
                         static_cast<cl_long>(params_.refractory_same_us),
                         static_cast<cl_long>(params_.refractory_opposite_us), static_cast<cl_long>(params_.max_age_us),
                         static_cast<cl_int>(params_.min_count), b.pass.get());
   fp.written = launch(queue_, tile_filter_, tiles_, Stage::Filter, prof);
-  tile_writeback_.set_args(width, height, plane_, sh, tw, th, nblocks, counts_.get(), list_.get(), frozen_);
-  launch(queue_, tile_writeback_, tiles_, Stage::Filter, prof);
+  tile_capture_.set_args(width, height, plane_, sae_, sh, r, tw, th, scratch_);
+  launch(queue_, tile_capture_, tiles_, Stage::Filter, prof);
   queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, begin, n, b.pass_host.data() + begin, nullptr, &fp.read);
   prof.add(Stage::Transfer, fp.read);
   b.pieces.push_back(std::move(fp));

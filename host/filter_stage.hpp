@@ -22,12 +22,11 @@ struct FilterLayout {
   FilterKernels kernels = FilterKernels::Events;
   int tile_px = 32;              // Tiles: tile side, px (a power of two)
   std::uint32_t block = 512;     // Tiles: events per work-item of the count and scatter kernels
-  std::size_t tile_local = 64;   // Tiles: work-group size cap of the per-block and per-tile kernels
+  std::size_t tile_local = 64;   // Tiles: work-group size cap (about 32 work-groups of tiles at most)
 };
 
-// The layout for a device: Tiles with one work-item per work-group on a CPU
-// (PoCL runs a work-group on one thread: small groups spread the tiles over
-// the cores), Events elsewhere.
+// The layout for a device: Tiles of 64 px on a CPU (few work-groups: PoCL
+// runs each on one thread), Events elsewhere.
 FilterLayout default_filter_layout(const cl::Device& device);
 
 class FilterStage {
@@ -39,8 +38,10 @@ class FilterStage {
   // most `piece` events, each followed by the non-blocking read of its
   // verdicts into batch.pass_host (wait on a piece's `read`, or on
   // batch.pass_ready for all). The events must stay unchanged until then.
+  // The first piece may be shorter (first_piece, 0: `piece`), so that the
+  // host can start on the batch sooner.
   void enqueue(const EventBatch& events, DeviceBatch& batch, Profiler& prof,
-               std::size_t piece = static_cast<std::size_t>(-1));
+               std::size_t piece = static_cast<std::size_t>(-1), std::size_t first_piece = 0);
 
   // The surfaces after every enqueued batch (blocking), plane p at
   // p * width * height, row-major: for tests.
@@ -71,9 +72,8 @@ class FilterStage {
   std::uint32_t tiles_ = 0, area_ = 0, per_event_ = 0;  // tiles, cells of a region, most tiles per event
   int ts_log2_ = 0;
   cl::Buffer scratch_;  // per tile: its region, both polarities (the halo cells are used)
-  cl::Buffer frozen_;   // the surfaces before the piece (sae_ is the current one)
   DeviceBuffer counts_, list_;
-  KernelFn tile_count_, tile_scatter_, tile_filter_, tile_writeback_;
+  KernelFn tile_count_, tile_scatter_, tile_filter_, tile_capture_;
 };
 
 }  // namespace pltrack::opencl

@@ -51,7 +51,9 @@ void OpenClBackend::prepare(const EventBatch& events) {
   // read back and its launches waited for): book their device times.
   prof_.harvest();
   try {
-    filter_.enqueue(events, batch_, prof_, std::max<std::size_t>(1, options_.filter_piece));
+    // The first piece an eighth: the host waits for it before it can start.
+    const std::size_t piece = std::max<std::size_t>(1, options_.filter_piece);
+    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 8));
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL filter"));
   }

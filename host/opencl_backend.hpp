@@ -28,12 +28,16 @@ struct OpenClOptions {
   // (docs/opencl.md, "Host or kernel matching").
   static constexpr std::size_t kAutoMatchMin = static_cast<std::size_t>(-1);
   static constexpr std::size_t kNeverKernel = static_cast<std::size_t>(-2);  // every microbatch on the host
-  static constexpr std::size_t kCpuMatchMin = 1u << 20;
+  // On PoCL (2 CPU cores) the kernel path was slower than host matching at
+  // every microbatch size measured, 1 to 65,535 filtered events (no
+  // crossover: docs/opencl.md), so a CPU device matches every one on the host.
+  static constexpr std::size_t kCpuMatchMin = kNeverKernel;
   static constexpr std::size_t kGpuMatchMin = 256;
   std::size_t match_min_events = kAutoMatchMin;
-  // The filter of a read chunk runs as pieces of at most this many events,
-  // each read back on its own (non-blocking): the host commits the first
-  // pieces while the device filters the later ones.
+  // The filter of a read chunk runs as pieces of at most this many events
+  // (the first one an eighth of it), each read back on its own
+  // (non-blocking): the host commits the first pieces while the device
+  // filters the later ones.
   std::size_t filter_piece = 8192;
   // Which filter kernels, and their tiles (empty: default_filter_layout of the device).
   std::optional<FilterLayout> filter_layout;

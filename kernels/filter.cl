@@ -227,23 +227,23 @@ __kernel void pl_sae_update(__global const long* t, __global const ushort* ex, _
  *
  * The sensor is cut into tiles of 2^ts_log2 pixels square; one work-item per
  * tile walks, in stream order, every event of the piece whose pixel lies in
- * its tile or within `radius` of it (the halo). Two surfaces: `work` is the
- * current one, `frozen` the one as it was before the piece (unchanged during
- * pl_tile_filter). A tile reads and writes its own cells in `work` (no other
- * work-item touches them), and keeps the cells of its halo in its scratch
- * region, copied from `frozen` and updated by the halo events it walks. So
- * every event of the tile is judged against the surfaces just before it: an
- * earlier event that wrote a cell of its window lies in the tile or its halo,
- * and the work-item saw it first. pl_tile_writeback then brings `frozen` up
- * to date (each tile writes its own events' cells), so both are equal
- * between pieces. The per-tile lists come from a blocked counting sort
- * (count per block and tile, exclusive scan, scatter): stable, so each list
- * is in stream order, with no atomics. Integer arithmetic only.
+ * its tile or within `radius` of it (the halo). A tile reads and writes its
+ * own cells in the surfaces (no other work-item touches them during the
+ * launch) and keeps the cells of its halo in its scratch region: a copy
+ * taken after the previous piece (pl_tile_capture) and updated by the halo
+ * events it walks. So every event of the tile is judged against the
+ * surfaces just before it: an earlier event that wrote a cell of its window
+ * lies in the tile or its halo, and the work-item saw it first. After the
+ * launch, pl_tile_capture copies each tile's halo from the surfaces into its
+ * scratch again (the surfaces are complete then), ready for the next piece.
+ * The per-tile lists come from a blocked counting sort (count per block and
+ * tile, exclusive scan, scatter): stable, so each list is in stream order,
+ * with no atomics. Integer arithmetic only.
  *   pl_tile_count      one work-item per block of `blk` events: counts[tile * nblocks + block]
  *   (scan)             exclusive prefix sum of counts, tile-major
- *   pl_tile_scatter    each block writes its events into their tiles' lists
+ *   pl_tile_scatter    each block copies its events into their tiles' lists
  *   pl_tile_filter     one work-item per tile: verdicts of the tile's events
- *   pl_tile_writeback  one work-item per tile: the tile's events into `frozen`
+ *   pl_tile_capture    one work-item per tile: its halo from the surfaces into its scratch
  * After pl_tile_scatter, off[t * nblocks + nblocks - 1] is the end of tile
  * t's list (each block's cursor moved to the start of the next block's).
  * A list entry carries the event itself (PlTileEvent), so that the per-tile
@@ -306,7 +306,7 @@ __kernel void pl_tile_scatter(__global const long* t, __global const ushort* ex,
 }
 
 __kernel void pl_tile_filter(const uint base, const uint width, const uint height, const uint plane,
-                             __global long* work, __global const long* frozen, const int ts_log2, const int radius,
+                             __global long* work, const int ts_log2, const int radius,
                              const int tw, const int th, const uint nblocks, __global const uint* off,
                              __global const PlTileEvent* list, __global long* scratch,
                              const long refractory_same, const long refractory_opposite, const long max_age,
@@ -325,21 +325,6 @@ __kernel void pl_tile_filter(const uint base, const uint width, const uint heigh
   const int ew = ts + 2 * radius;
   const uint area = (uint)(ew * ew);
   __global long* sv = scratch + (size_t)tile * 2 * area;
-  /* The halo (region cells inside the sensor, outside the tile) from `frozen`. */
-  const int rx0 = max(0, ox), rx1 = min((int)width, x_lo + ts + radius);
-  const int ry0 = max(0, oy), ry1 = min((int)height, y_lo + ts + radius);
-  for (uint p = 0; p < 2; ++p) {
-    for (int y = ry0; y < ry1; ++y) {
-      const int inside_row = y >= y_lo && y < y_hi;
-      for (int x = rx0; x < rx1; ++x) {
-        if (inside_row && x >= x_lo && x < x_hi) {
-          x = x_hi - 1; /* skip the tile's own cells */
-          continue;
-        }
-        sv[p * area + (uint)((y - oy) * ew + (x - ox))] = frozen[p * plane + (uint)y * width + (uint)x];
-      }
-    }
-  }
   for (uint k = start; k < end; ++k) {
     const PlTileEvent e = list[k];
     const int x = e.x, y = e.y;
@@ -382,20 +367,33 @@ __kernel void pl_tile_filter(const uint base, const uint width, const uint heigh
   }
 }
 
-__kernel void pl_tile_writeback(const uint width, const uint height, const uint plane, const int ts_log2,
-                                const int tw, const int th, const uint nblocks, __global const uint* off,
-                                __global const PlTileEvent* list, __global long* frozen) {
+/* The halo of each tile (cells of its region inside the sensor, outside
+ * the tile) from the surfaces into the tile's scratch. */
+__kernel void pl_tile_capture(const uint width, const uint height, const uint plane, __global const long* work,
+                              const int ts_log2, const int radius, const int tw, const int th,
+                              __global long* scratch) {
   const uint tile = (uint)get_global_id(0);
   if (tile >= (uint)(tw * th)) return;
-  const uint end = off[tile * nblocks + nblocks - 1];
-  const uint start = tile == 0 ? 0 : off[(tile - 1) * nblocks + nblocks - 1];
   const int ts = 1 << ts_log2;
   const int tx = (int)(tile % (uint)tw), ty = (int)(tile / (uint)tw);
   const int x_lo = tx * ts, x_hi = min(x_lo + ts, (int)width);
   const int y_lo = ty * ts, y_hi = min(y_lo + ts, (int)height);
-  for (uint k = start; k < end; ++k) {
-    const PlTileEvent e = list[k];
-    const int x = e.x, y = e.y;
-    if (x >= x_lo && x < x_hi && y >= y_lo && y < y_hi) frozen[(e.ip >> 31) * plane + (uint)y * width + (uint)x] = e.t;
+  const int ox = x_lo - radius, oy = y_lo - radius;
+  const int ew = ts + 2 * radius;
+  const uint area = (uint)(ew * ew);
+  __global long* sv = scratch + (size_t)tile * 2 * area;
+  const int rx0 = max(0, ox), rx1 = min((int)width, x_lo + ts + radius);
+  const int ry0 = max(0, oy), ry1 = min((int)height, y_lo + ts + radius);
+  for (uint p = 0; p < 2; ++p) {
+    for (int y = ry0; y < ry1; ++y) {
+      const int inside_row = y >= y_lo && y < y_hi;
+      for (int x = rx0; x < rx1; ++x) {
+        if (inside_row && x >= x_lo && x < x_hi) {
+          x = x_hi - 1; /* skip the tile's own cells */
+          continue;
+        }
+        sv[p * area + (uint)((y - oy) * ew + (x - ox))] = work[p * plane + (uint)y * width + (uint)x];
+      }
+    }
   }
 }

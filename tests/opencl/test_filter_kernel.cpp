@@ -26,7 +26,7 @@ struct FilterCase {
 // SaeFilter; expects equal verdicts and equal surfaces.
 void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc, const EventBatch& stream,
                                  std::size_t batch, const std::string& what, const opencl::FilterLayout& layout,
-                                 std::size_t piece) {
+                                 std::size_t piece, std::size_t first_piece) {
   const cl::CommandQueue q(rt.context(), rt.device());
   FilterStage stage(rt, q, fc.sensor, FilterParams::from(fc.params), layout);
   SaeFilter ref(fc.sensor, fc.params);
@@ -36,8 +36,10 @@ void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc
   for (std::size_t b = 0; b < stream.size(); b += batch) {
     EventBatch part;
     for (std::size_t i = b; i < std::min(stream.size(), b + batch); ++i) part.push_back(stream[i]);
-    stage.enqueue(part, db, prof, piece);
-    EXPECT_EQ(db.pieces.size(), part.size() <= piece ? 1 : (part.size() + piece - 1) / piece) << what;
+    stage.enqueue(part, db, prof, piece, first_piece);
+    const std::size_t first = first_piece == 0 ? piece : first_piece;
+    const std::size_t rest = part.size() <= first ? 0 : part.size() - first;
+    EXPECT_EQ(db.pieces.size(), 1 + (rest + piece - 1) / piece) << what;
     db.pass_ready.wait();
     for (std::size_t i = 0; i < part.size(); ++i) {
       const bool expect = ref.process(part[i]);
@@ -78,11 +80,12 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
     const char* name;
     opencl::FilterLayout layout;
     std::size_t piece;
+    std::size_t first_piece = 0;  // 0: as the others
   };
   const Variant variants[] = {
       {"events", {FilterKernels::Events, 32, 512, 64}, whole},
       {"events, small pieces", {FilterKernels::Events, 32, 512, 64}, small},
-      {"tiles 64, work-groups of 1, pieces of 4096", {FilterKernels::Tiles, 64, 512, 1}, 4096},
+      {"tiles 64, work-groups of 1, pieces of 4096 (the first 512)", {FilterKernels::Tiles, 64, 512, 1}, 4096, 512},
       {"tiles 4, blocks of 3, small pieces", {FilterKernels::Tiles, 4, 3, 64}, small},
       {"tiles 1, blocks of 1, whole", {FilterKernels::Tiles, 1, 1, 64}, whole},
   };
@@ -91,7 +94,7 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
     if (batch <= 7 && v.piece != whole) continue;
     if (large && v.layout.tile_px == 4) v.layout.tile_px = 16;  // 57,600 tiles of 4 px per launch: slow  // pieces of a batch of one or seven: covered by the whole ones
     if (v.layout.tile_px == 1 && fc.sensor.width * fc.sensor.height > 10000) continue;  // 25 regions per event
-    expect_filter_identity_with(rt, fc, stream, batch, what + " (" + v.name + ")", v.layout, v.piece);
+    expect_filter_identity_with(rt, fc, stream, batch, what + " (" + v.name + ")", v.layout, v.piece, v.first_piece);
   }
 }
 
