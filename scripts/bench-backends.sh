@@ -7,10 +7,12 @@
 # to build-bench/bench_backends.json.
 #
 #   scripts/bench-backends.sh [--long FILE.bin]... [--build DIR] [--batches N,N,...] [--before]
-#                             [--filter REGEX]
+#                             [--filter REGEX] [--interleave]
 #   default long streams: pltrack simulate powerline-flight --duration 20 and
 #   dense-64 --duration 5 (seed 1); --before adds the opencl design before
-#   issue 10 (opencl-before); --filter: Google Benchmark's --benchmark_filter
+#   issue 10 (opencl-before); --filter: Google Benchmark's --benchmark_filter;
+#   --interleave: the repetitions of all benchmarks in random order (on a
+#   shared machine both backends then see the same load)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-bench
@@ -23,7 +25,8 @@ while [ $# -gt 0 ]; do
     --batches) extra+=(--batches "$2"); shift 2 ;;
     --before) extra+=(--before); shift ;;
     --filter) extra+=(--benchmark_filter="$2"); shift 2 ;;
-    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR] [--batches N,N,...] [--before] [--filter REGEX]" >&2
+    --interleave) extra+=(--benchmark_enable_random_interleaving=true); shift ;;
+    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR] [--batches N,N,...] [--before] [--filter REGEX] [--interleave]" >&2
        exit 2 ;;
   esac
 done
