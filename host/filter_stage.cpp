@@ -69,8 +69,9 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
     tiles_ = static_cast<std::uint32_t>(tw_ * th_);
     area_ = static_cast<std::uint32_t>(side * side);
     per_event_ = static_cast<std::uint32_t>(per_axis * per_axis);
-    // Work-groups of up to tile_local work-items, but about 32 of them at
-    // most: PoCL runs a work-group on one thread, and each costs a few us.
+    // Work-groups of up to tile_local work-items, as large as leaves at
+    // least 32 of them: PoCL runs a work-group on one thread, and each costs
+    // a few microseconds (1280 x 720 in 64 px tiles: 60 groups of 4).
     std::size_t cap = 1;
     while (cap * 2 <= layout_.tile_local && cap * 2 * 32 <= tiles_) cap *= 2;
     tile_count_ = KernelFn(prog, "pl_tile_count", dev, cap);

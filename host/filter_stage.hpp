@@ -22,7 +22,7 @@ struct FilterLayout {
   FilterKernels kernels = FilterKernels::Events;
   int tile_px = 32;              // Tiles: tile side, px (a power of two)
   std::uint32_t block = 512;     // Tiles: events per work-item of the count and scatter kernels
-  std::size_t tile_local = 64;   // Tiles: work-group size cap (about 32 work-groups of tiles at most)
+  std::size_t tile_local = 64;   // Tiles: work-group size cap (used only as far as 32 work-groups remain)
 };
 
 // The layout for a device: Tiles of 64 px on a CPU (few work-groups: PoCL

@@ -335,7 +335,9 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
       {"host_new_object_tests", c.host_new_object_tests},
       {"filter_batches", c.filter_batches},
       {"filter_pieces", c.filter_pieces},
-      {"match_min_events", static_cast<std::uint64_t>(match_min_)},
+      {"match_min_events", match_min_ >= OpenClOptions::kNeverKernel
+                               ? BackendFigure{"", std::string("never")}.value
+                               : BackendFigure{"", static_cast<std::uint64_t>(match_min_)}.value},
       {"host_matched_microbatches", c.host_matched_microbatches},
       {"host_matched_events", c.host_matched_events},
       {"kernel_matched_events", c.kernel_matched_events},
