@@ -187,8 +187,13 @@ void FilterStage::filter_piece(DeviceBatch& b, std::size_t begin, std::size_t en
   fp.written = launch(queue_, verdict_, n, Stage::Filter, prof);
   update_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), nn, base, width, plane, off_, cnt_, slot_.get(), sae_);
   launch(queue_, update_, n, Stage::Filter, prof);
+  read_piece(b, std::move(fp), prof);
+}
 
-  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, begin, n, b.pass_host.data() + begin, nullptr, &fp.read);
+// The piece's verdicts into pass_host, non-blocking (after its kernels: in-order queue).
+void FilterStage::read_piece(DeviceBatch& b, FilterPiece fp, Profiler& prof) {
+  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, fp.begin, fp.end - fp.begin, b.pass_host.data() + fp.begin, nullptr,
+                           &fp.read);
   prof.add(Stage::Transfer, fp.read);
   b.pieces.push_back(std::move(fp));
 }
@@ -228,9 +233,7 @@ void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::siz
   fp.written = launch(queue_, tile_filter_, tiles_, Stage::Filter, prof);
   tile_capture_.set_args(width, height, plane_, sae_, sh, r, tw, th, scratch_);
   launch(queue_, tile_capture_, tiles_, Stage::Filter, prof);
-  queue_.enqueueReadBuffer(b.pass.get(), CL_FALSE, begin, n, b.pass_host.data() + begin, nullptr, &fp.read);
-  prof.add(Stage::Transfer, fp.read);
-  b.pieces.push_back(std::move(fp));
+  read_piece(b, std::move(fp), prof);
 }
 
 std::vector<Micros> FilterStage::read_surfaces() {

@@ -54,6 +54,7 @@ class FilterStage {
   void filter_piece(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   void filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   std::uint32_t block_for(std::size_t n) const;
+  void read_piece(DeviceBatch& b, FilterPiece fp, Profiler& prof);
 
   cl::Context context_;
   cl::CommandQueue queue_;
