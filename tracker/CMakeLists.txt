@@ -9,6 +9,7 @@ add_library(pltrack_tracker
   chain.cpp
   runs.cpp
   objects.cpp
+  motion.cpp
   commit.cpp
   ticks.cpp
   tracker.cpp

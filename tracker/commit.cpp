@@ -29,6 +29,13 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   merge_rule_ = {std::cos(params.line_merge_angle_deg * deg), params.line_merge_distance_px, params.line_merge_gap_px};
   trim_max_empty_ = static_cast<int>(std::floor(params.trim_gap_px / params.bin_px));
   cos_handover_ = std::cos(params.handover_angle_deg * deg);
+  motion_.rotation = params.motion_rotation;
+  motion_.acceleration = params.motion_acceleration;
+  motion_.min_events = params.motion_min_events;
+  motion_.min_span_us = params.motion_min_span_us;
+  motion_.max_turn_rad = params.motion_max_turn_deg * deg;
+  motion_.max_shift_px = params.motion_max_shift_px;
+  motion_.min_t = params.motion_min_t;
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 

@@ -91,6 +91,13 @@ const std::vector<Entry>& entries() {
       {"handover_stale_us", &Params::handover_stale_us, "... a live line gives its ID once without events this long", kTime, true},
       {"birth_join_distance_px", &Params::birth_join_distance_px, "extension: a promotion this close to an aligned, overlapping line joins it (0: off)", kLength, true},
       {"birth_join_min_dv_px_s", &Params::birth_join_min_dv_px_s, "... only when their speeds across the line differ by this, px/s (0: any)", kLength, true},
+      {"motion_rotation", &Params::motion_rotation, "extension: line fits also model the angle's rate (turning lines)", kAny, true},
+      {"motion_acceleration", &Params::motion_acceleration, "extension: line fits also model the acceleration across the line (reversals)", kAny, true},
+      {"motion_min_events", &Params::motion_min_events, "... the motion model needs this many events", {3, 1e9}, true},
+      {"motion_min_span_us", &Params::motion_min_span_us, "... spanning at least this time", kTime, true},
+      {"motion_max_turn_deg", &Params::motion_max_turn_deg, "... a predicted turn beyond this keeps the plane fit", kAngle, true},
+      {"motion_max_shift_px", &Params::motion_max_shift_px, "... a predicted shift from the plane's prediction beyond this keeps the plane fit", kLength, true},
+      {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
   };
   return table;
 }
@@ -188,6 +195,11 @@ Params preset_params(std::string_view name) {
     // passes (a few px/s) a line's pixels fire too rarely for 3 neighbours
     // within 70 ms, so most of its events were filtered out.
     p.neighbourhood_max_age_us = 150000;
+    // Lines that turn (camera roll) or reverse: fit the angle's rate and the
+    // acceleration across the line, where significant.
+    p.motion_rotation = true;
+    p.motion_acceleration = true;
+    p.motion_min_t = 5.0;
     return p;
   }
   std::string known;

@@ -86,6 +86,18 @@ struct Params {
   // least this (a reversal or a turn; a neighbour moving alike is a
   // separate line). 0: any.
   double birth_join_min_dv_px_s = 0.0;
+  // Motion model (tracker/motion.hpp): after each plane fit of an ACTIVE or
+  // INITIALIZING line, fit the angle's rate (rotation) and the acceleration
+  // across the line to the events' offsets, and move the fit to its
+  // prediction for the middle of the next refit interval. Off: the spec's
+  // constant-velocity plane.
+  bool motion_rotation = false;
+  bool motion_acceleration = false;
+  int motion_min_events = 20;           // the model needs this many events ...
+  Micros motion_min_span_us = 10000;    // ... spanning this much time
+  double motion_max_turn_deg = 10.0;    // a larger predicted turn keeps the plane fit
+  double motion_max_shift_px = 20.0;    // a larger predicted shift from the plane keeps the plane fit
+  double motion_min_t = 0.0;            // a term below this many standard errors is left out (0: kept)
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

@@ -48,7 +48,14 @@ void TrackerCore::run_tick(Micros t) {
 
 void TrackerCore::refresh(Micros now) {
   for (Line& l : lines_) {
-    if (l.dirty && l.events.size() >= 3) l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
+    if (l.dirty && l.events.size() >= 3) {
+      l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
+      // Extension: the fit moved to where the motion model puts the line in
+      // the middle of the next refit interval (a hibernated line stands still).
+      if (motion_.on() && l.state != LineState::Hibernated) {
+        l.fit = predict_motion(l.fit, l.events, now + params_.refit_interval_us / 2, motion_);
+      }
+    }
     l.dirty = false;
   }
   for (Cluster& c : clusters_) {

@@ -11,6 +11,7 @@
 #include "tracker/chain.hpp"
 #include "tracker/line_merge.hpp"
 #include "core/events.hpp"
+#include "tracker/motion.hpp"
 #include "tracker/objects.hpp"
 #include "tracker/params.hpp"
 #include "tracker/runs.hpp"
@@ -118,6 +119,7 @@ class TrackerCore {
   double cos_cluster_merge_;
   MergeRule merge_rule_;
   int trim_max_empty_;
+  MotionModel motion_;
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;

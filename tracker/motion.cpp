@@ -1,0 +1,138 @@
+#include "tracker/motion.hpp"
+
+#include <cmath>
+
+#include "tracker/match.hpp"
+
+namespace pltrack {
+namespace {
+
+// Solves the k x k system A z = b (k <= 4) by Gaussian elimination with
+// partial pivoting; false when it is (numerically) singular.
+bool solve(double A[4][4], double b[4], int k, double z[4]) {
+  for (int c = 0; c < k; ++c) {
+    int p = c;
+    for (int r = c + 1; r < k; ++r) {
+      if (std::fabs(A[r][c]) > std::fabs(A[p][c])) p = r;
+    }
+    if (!(std::fabs(A[p][c]) > 1e-12 * (std::fabs(A[0][0]) + 1e-300))) return false;
+    if (p != c) {
+      for (int j = 0; j < k; ++j) std::swap(A[p][j], A[c][j]);
+      std::swap(b[p], b[c]);
+    }
+    for (int r = c + 1; r < k; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int j = c; j < k; ++j) A[r][j] -= f * A[c][j];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int c = k - 1; c >= 0; --c) {
+    double s = b[c];
+    for (int j = c + 1; j < k; ++j) s -= A[c][j] * z[j];
+    z[c] = s / A[c][c];
+  }
+  return true;
+}
+
+// solve() on copies (it works in place).
+bool solve_copy(const double A[4][4], const double b[4], int k, double z[4]) {
+  double a2[4][4], b2[4];
+  for (int i = 0; i < 4; ++i) {
+    b2[i] = b[i];
+    for (int j = 0; j < 4; ++j) a2[i][j] = A[i][j];
+  }
+  return solve(a2, b2, k, z);
+}
+
+}  // namespace
+
+PlaneFit predict_motion(const PlaneFit& fit, const EventSet& events, Micros at, const MotionModel& model) {
+  if (!model.on() || fit.degenerate || static_cast<int>(events.size()) < model.min_events) return fit;
+  if (events.end()[-1].t - events.begin()->t < model.min_span_us) return fit;
+  const double nxy = std::sqrt(fit.nx * fit.nx + fit.ny * fit.ny);
+  const double ux = fit.nx / nxy, uy = fit.ny / nxy;  // the plane's normal in the image
+  const double dx = fit.dx, dy = fit.dy;
+  const Micros origin = events.origin();
+  // Basis of the offset model: 1, tau, then tau s (rotation), tau^2 (acceleration).
+  const int k_rot = model.rotation ? 2 : -1;
+  const int k_acc = model.acceleration ? (model.rotation ? 3 : 2) : -1;
+  const int k = 2 + (model.rotation ? 1 : 0) + (model.acceleration ? 1 : 0);
+  double A[4][4] = {}, b[4] = {};
+  double bb = 0;  // sum of squared offsets: the residual without solving again
+  for (const PointEvent& e : events) {
+    const double rx = e.x - fit.gx, ry = e.y - fit.gy;
+    const double tau = ms_since(e.t, origin) - fit.gt_ms;
+    const double off = ux * rx + uy * ry;
+    double f[4] = {1.0, tau, 0.0, 0.0};
+    if (k_rot >= 0) f[k_rot] = tau * (dx * rx + dy * ry);
+    if (k_acc >= 0) f[k_acc] = tau * tau;
+    for (int i = 0; i < k; ++i) {
+      for (int j = i; j < k; ++j) A[i][j] += f[i] * f[j];
+      b[i] += f[i] * off;
+    }
+    bb += off * off;
+  }
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < i; ++j) A[i][j] = A[j][i];
+  }
+  double z[4] = {};
+  if (!solve_copy(A, b, k, z)) return fit;
+  if (model.min_t > 0 && k > 2) {
+    // Keep a term only where it is significant: |z_j| >= min_t standard
+    // errors (sigma^2 (A^-1)_jj, sigma^2 from the residual); drop the others
+    // and solve again without them.
+    double rss = bb;
+    for (int i = 0; i < k; ++i) rss -= z[i] * b[i];
+    const double sigma2 = (rss > 0 ? rss : 0.0) / static_cast<double>(static_cast<int>(events.size()) - k);
+    bool keep[4] = {true, true, true, true};
+    bool dropped = false;
+    for (int j = 2; j < k; ++j) {
+      double unit[4] = {0, 0, 0, 0}, col[4] = {};
+      unit[j] = 1;
+      if (!solve_copy(A, unit, k, col)) return fit;
+      const double var = sigma2 * col[j];
+      keep[j] = z[j] * z[j] >= model.min_t * model.min_t * (var > 0 ? var : 0.0);
+      dropped = dropped || !keep[j];
+    }
+    if (dropped) {
+      int map[4], kk = 0;
+      for (int j = 0; j < k; ++j) {
+        if (keep[j]) map[kk++] = j;
+      }
+      double A2[4][4] = {}, b2[4] = {}, z2[4] = {};
+      for (int i = 0; i < kk; ++i) {
+        b2[i] = b[map[i]];
+        for (int j = 0; j < kk; ++j) A2[i][j] = A[map[i]][map[j]];
+      }
+      if (!solve_copy(A2, b2, kk, z2)) return fit;
+      for (int j = 0; j < 4; ++j) z[j] = 0;
+      for (int i = 0; i < kk; ++i) z[map[i]] = z2[i];
+    }
+  }
+  const double tp = ms_since(at, origin) - fit.gt_ms;
+  const double w = k_rot >= 0 ? z[k_rot] : 0.0;
+  const double a = k_acc >= 0 ? z[k_acc] : 0.0;
+  const double offset = z[0] + z[1] * tp + a * tp * tp;  // across the plane's line, at the centroid's position along it
+  const double plane_offset = (fit.vx * ux + fit.vy * uy) * tp;
+  const double turn = w * tp;  // rad, counter-clockwise
+  if (!(std::fabs(offset - plane_offset) <= model.max_shift_px) || !(std::fabs(turn) <= model.max_turn_rad)) return fit;
+  // The normal turned by `turn` (to first order: u - turn d, normalised).
+  double nux = ux - turn * dx, nuy = uy - turn * dy;
+  const double norm = std::sqrt(nux * nux + nuy * nuy);
+  nux /= norm;
+  nuy /= norm;
+  const double speed = z[1] + 2.0 * a * tp;  // px/ms across the line at `at`
+  PlaneFit out = fit;
+  out.gx = fit.gx + offset * nux;
+  out.gy = fit.gy + offset * nuy;
+  out.gt_ms = fit.gt_ms + tp;
+  out.nx = nux * nxy;
+  out.ny = nuy * nxy;
+  out.dx = nuy;
+  out.dy = -nux;
+  out.vx = speed * nux;
+  out.vy = speed * nuy;
+  return out;
+}
+
+}  // namespace pltrack
