@@ -98,6 +98,7 @@ const std::vector<Entry>& entries() {
       {"motion_max_turn_deg", &Params::motion_max_turn_deg, "... a predicted turn beyond this keeps the plane fit", kAngle, true},
       {"motion_max_shift_px", &Params::motion_max_shift_px, "... a predicted shift from the plane's prediction beyond this keeps the plane fit", kLength, true},
       {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
+      {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
   };
   return table;
 }
@@ -200,6 +201,9 @@ Params preset_params(std::string_view name) {
     p.motion_rotation = true;
     p.motion_acceleration = true;
     p.motion_min_t = 5.0;
+    // Clutter: texture lined up by chance is a chain of blobs, a line's
+    // events cover its whole length.
+    p.init_min_occupancy = 0.85;
     return p;
   }
   std::string known;

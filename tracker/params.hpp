@@ -98,6 +98,11 @@ struct Params {
   double motion_max_turn_deg = 10.0;    // a larger predicted turn keeps the plane fit
   double motion_max_shift_px = 20.0;    // a larger predicted shift from the plane keeps the plane fit
   double motion_min_t = 0.0;            // a term below this many standard errors is left out (0: kept)
+  // Clutter rejection at initialization: an INITIALIZING line whose
+  // connected run has fewer non-empty bins than this fraction of its bins
+  // is deleted instead of becoming ACTIVE. A line's events cover its whole
+  // length; texture that happens to line up is a chain of blobs. 0: off.
+  double init_min_occupancy = 0.0;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

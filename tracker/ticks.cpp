@@ -128,6 +128,21 @@ void TrackerCore::keep_run(Line& l, const BinRun& run) {
   if (removed > 0) l.dirty = true;
 }
 
+// Extension (init_min_occupancy): whether enough of the run's bins hold
+// events, reading the bins of the connected_run call that found it.
+bool TrackerCore::run_occupied(const BinRun& run) {
+  if (!(params_.init_min_occupancy > 0) || run.bins() <= 0) return true;
+  occupied_.assign(static_cast<std::size_t>(run.bins()), false);
+  std::int64_t filled = 0;
+  for (const std::int64_t b : bins_) {
+    if (b < run.first || b > run.last) continue;
+    const auto k = static_cast<std::size_t>(b - run.first);
+    if (!occupied_[k]) ++filled;
+    occupied_[k] = true;
+  }
+  return static_cast<double>(filled) >= params_.init_min_occupancy * static_cast<double>(run.bins());
+}
+
 void TrackerCore::check_lines(Micros now) {
   std::vector<bool> removed(lines_.size(), false);
   for (std::size_t i = 0; i < lines_.size(); ++i) {
@@ -143,7 +158,7 @@ void TrackerCore::check_lines(Micros now) {
     bool became_active = false;
     if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
       const BinRun run = connected_run(l, now, params_.init_max_empty_bins);
-      if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px) {
+      if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && run_occupied(run)) {
         keep_run(l, run);
         l.state = LineState::Active;
         became_active = true;

@@ -111,6 +111,7 @@ class TrackerCore {
   void remove_lines(const std::vector<bool>& remove);
   BinRun connected_run(const Line& line, Micros now, int max_empty);
   void keep_run(Line& line, const BinRun& run);
+  bool run_occupied(const BinRun& run);
 
   SensorSize sensor_;
   Params params_;
@@ -152,6 +153,7 @@ class TrackerCore {
   std::vector<ChainCell> chain_;
   std::vector<std::int64_t> bins_;        // of a line's events, in time order (connected_run)
   std::vector<std::int64_t> run_scratch_;
+  std::vector<bool> occupied_;           // run_occupied
 };
 
 }  // namespace pltrack
