@@ -99,6 +99,7 @@ const std::vector<Entry>& entries() {
       {"motion_max_shift_px", &Params::motion_max_shift_px, "... a predicted shift from the plane's prediction beyond this keeps the plane fit", kLength, true},
       {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
       {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
+      {"bridge_crossings", &Params::bridge_crossings, "extension: the trim of an ACTIVE line bridges the gap where a line with an ID crosses it (both drop the events there)", kAny, true},
   };
   return table;
 }
@@ -204,6 +205,8 @@ Params preset_params(std::string_view name) {
     // Clutter: texture lined up by chance is a chain of blobs, a line's
     // events cover its whole length.
     p.init_min_occupancy = 0.85;
+    // Crossings (dense scenes): the trim does not cut a line where another crosses it.
+    p.bridge_crossings = true;
     return p;
   }
   std::string known;

@@ -103,6 +103,10 @@ struct Params {
   // is deleted instead of becoming ACTIVE. A line's events cover its whole
   // length; texture that happens to line up is a chain of blobs. 0: off.
   double init_min_occupancy = 0.0;
+  // Crossings: at the trim of an ACTIVE line (§8.2), the bins where another
+  // line with an ID crosses it count as filled, so a crossing, whose events
+  // both lines drop (§4), does not cut the line in two. false: spec.
+  bool bridge_crossings = false;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

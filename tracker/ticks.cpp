@@ -110,11 +110,54 @@ void TrackerCore::check_clusters(Micros now) {
 
 // Projects the line's events on its direction through m(now), into their
 // bins (bins_), and returns the longest run of bins.
-BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty) {
+BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, bool bridge) {
   const Point2 m = line_midpoint(l.geom, now);
   bins_.clear();
   for (const PointEvent& e : l.events) bins_.push_back(bin_of(l.fit.dx * (e.x - m.x) + l.fit.dy * (e.y - m.y), params_.bin_px));
-  return longest_run_of_bins(bins_, max_empty, run_scratch_);
+  own_bins_ = bins_.size();
+  if (!bridge) return longest_run_of_bins(bins_, max_empty, run_scratch_);
+  return bridged_run(l, m, now, max_empty);
+}
+
+// Extension (bridge_crossings): where another line crosses this one, the
+// events of both lines match both and are dropped (§4), which leaves a gap
+// that would cut the line in two at the trim of an ACTIVE line. The bins
+// where a crossing line takes events count as
+// filled (crossing lines with an ID only), between the line's own first and last bin; the run
+// found is then shrunk to the bins that hold events.
+BinRun TrackerCore::bridged_run(const Line& l, const Point2& m, Micros now, int max_empty) {
+  const std::size_t own = bins_.size();
+  if (own == 0) return longest_run_of_bins(bins_, max_empty, run_scratch_);
+  std::int64_t lo = bins_[0], hi = bins_[0];
+  for (const std::int64_t b : bins_) {
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+  for (const Line& o : lines_) {
+    if (&o == &l || o.id < 0 || !o.geom.matchable || o.fit.degenerate) continue;  // established lines only
+    const double c = l.fit.dx * o.fit.dx + l.fit.dy * o.fit.dy;
+    if (!((c < 0 ? -c : c) < merge_rule_.cos_angle)) continue;  // nearly parallel: merging's business
+    // Where o's line crosses this one, along this one from m.
+    const Point2 mo = line_midpoint(o.geom, now);
+    const double ud = o.geom.ux * l.fit.dx + o.geom.uy * l.fit.dy;  // sin of the angle between them
+    const double at = (o.geom.ux * (mo.x - m.x) + o.geom.uy * (mo.y - m.y)) / ud;
+    const double rx = m.x + at * l.fit.dx - mo.x, ry = m.y + at * l.fit.dy - mo.y;
+    if (!(rx * rx + ry * ry < o.geom.reach * o.geom.reach)) continue;  // beyond o's reach: it takes no events there
+    const double half = params_.line_add_distance_px / (ud < 0 ? -ud : ud) + params_.bin_px;
+    const std::int64_t b0 = std::max(lo, bin_of(at - half, params_.bin_px));
+    const std::int64_t b1 = std::min(hi, bin_of(at + half, params_.bin_px));
+    for (std::int64_t b = b0; b <= b1; ++b) bins_.push_back(b);
+  }
+  BinRun run = longest_run_of_bins(bins_, max_empty, run_scratch_);
+  std::int64_t first = run.last + 1, last = run.first - 1;
+  for (std::size_t i = 0; i < own; ++i) {
+    const std::int64_t b = bins_[i];
+    if (b < run.first || b > run.last) continue;
+    first = std::min(first, b);
+    last = std::max(last, b);
+  }
+  if (first > last) return BinRun{};
+  return BinRun{first, last};
 }
 
 // Keeps only the events inside `run`, reading the bins of the
@@ -134,7 +177,8 @@ bool TrackerCore::run_occupied(const BinRun& run) {
   if (!(params_.init_min_occupancy > 0) || run.bins() <= 0) return true;
   occupied_.assign(static_cast<std::size_t>(run.bins()), false);
   std::int64_t filled = 0;
-  for (const std::int64_t b : bins_) {
+  for (std::size_t i = 0; i < own_bins_; ++i) {  // the line's own events: a bridged crossing is not support
+    const std::int64_t b = bins_[i];
     if (b < run.first || b > run.last) continue;
     const auto k = static_cast<std::size_t>(b - run.first);
     if (!occupied_[k]) ++filled;
@@ -167,7 +211,7 @@ void TrackerCore::check_lines(Micros now) {
       }
     }
     if (!remove && l.state == LineState::Active && !became_active) {
-      keep_run(l, connected_run(l, now, trim_max_empty_));
+      keep_run(l, connected_run(l, now, trim_max_empty_, params_.bridge_crossings));
       remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
     }
     if (!remove && l.state == LineState::Hibernated) {

@@ -109,7 +109,8 @@ class TrackerCore {
   void emit_tracks(Micros now);
   void compact_clusters();
   void remove_lines(const std::vector<bool>& remove);
-  BinRun connected_run(const Line& line, Micros now, int max_empty);
+  BinRun connected_run(const Line& line, Micros now, int max_empty, bool bridge = false);
+  BinRun bridged_run(const Line& line, const Point2& m, Micros now, int max_empty);
   void keep_run(Line& line, const BinRun& run);
   bool run_occupied(const BinRun& run);
 
@@ -154,6 +155,7 @@ class TrackerCore {
   std::vector<std::int64_t> bins_;        // of a line's events, in time order (connected_run)
   std::vector<std::int64_t> run_scratch_;
   std::vector<bool> occupied_;           // run_occupied
+  std::size_t own_bins_ = 0;             // bins_[0, own_bins_): the line's events; after them: bridged crossings
 };
 
 }  // namespace pltrack
