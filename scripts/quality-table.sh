@@ -7,6 +7,7 @@
 #   scripts/quality-table.sh            # uses build/pltrack, writes docs/quality.md
 #   scripts/quality-table.sh --print    # only prints the tables
 #   PLTRACK=build-x/pltrack OUT=out/q SEED=1 scripts/quality-table.sh
+#   PRESET=robust scripts/quality-table.sh --print   # the same tables for another preset
 #
 # Everything is deterministic: the same code gives the same tables.
 set -euo pipefail
@@ -14,6 +15,8 @@ cd "$(dirname "$0")/.."
 PLTRACK=${PLTRACK:-build/pltrack}
 OUT=${OUT:-out/quality}
 SEED=${SEED:-1}
+PRESET=${PRESET:-paper}  # --preset of every track run
+SCENARIOS="powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn"
 PRINT_ONLY=0
 [ "${1:-}" = "--print" ] && PRINT_ONLY=1
 [ -x "$PLTRACK" ] || { echo "quality-table: $PLTRACK not found (run scripts/build.sh or set PLTRACK)" >&2; exit 1; }
@@ -29,8 +32,8 @@ run() {
   shift 3
   "$PLTRACK" simulate "$scenario" --seed "$seed" "$@" --out "$OUT/$name.bin" --truth "$OUT/$name.truth.csv" \
     --summary "$OUT/$name.sim.json" --quiet
-  "$PLTRACK" track "$OUT/$name.bin" --tracks "$OUT/$name.on.csv" --summary "$OUT/$name.on.track.json" --quiet
-  "$PLTRACK" track "$OUT/$name.bin" --no-hibernation --tracks "$OUT/$name.off.csv" \
+  "$PLTRACK" track "$OUT/$name.bin" --preset "$PRESET" --tracks "$OUT/$name.on.csv" --summary "$OUT/$name.on.track.json" --quiet
+  "$PLTRACK" track "$OUT/$name.bin" --preset "$PRESET" --no-hibernation --tracks "$OUT/$name.off.csv" \
     --summary "$OUT/$name.off.track.json" --quiet
   for h in on off; do
     "$PLTRACK" evaluate --tracks "$OUT/$name.$h.csv" --truth "$OUT/$name.truth.csv" --summary "$OUT/$name.$h.json" >/dev/null
@@ -56,11 +59,11 @@ row() {  # row NAME LABEL: two table rows (hibernation on, off)
 
 tables() {
   echo "Scenarios at their defaults, seed $SEED (\`pltrack simulate SCENARIO --seed $SEED\`), tracked by the"
-  echo "reference backend with default parameters, hibernation on and off (\`--no-hibernation\`)."
+  echo "reference backend with preset $PRESET, hibernation on and off (\`--no-hibernation\`)."
   echo
   echo "| scenario | hib. | IDs | mean life s | ratio | true-ID life s | coverage | cov. still | IDs / line | switches | spurious | pos. RMSE px | angle RMSE deg | events |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-  for s in powerline-flight rope-yaw parallel-pass texture-clutter dense-64; do row "$s" "$s"; done
+  for s in $SCENARIOS; do row "$s" "$s"; done
   echo
   echo "powerline-flight over seeds 1-5 (different flights: moves, turns, pauses):"
   echo
@@ -90,7 +93,7 @@ tables() {
   done
 }
 
-for s in powerline-flight rope-yaw parallel-pass texture-clutter dense-64; do run "$s" "$s" "$SEED"; done
+for s in $SCENARIOS; do run "$s" "$s" "$SEED"; done
 TABLES=$(tables)
 if [ "$PRINT_ONLY" = 1 ]; then
   echo "$TABLES"
