@@ -91,7 +91,9 @@ TEST_F(PowerlineQuality, TruthRotatedByNinetyDegreesMatchesNothing) {
 // spec's tracker (then it would prove nothing).
 class PresetQuality : public ::testing::Test {
  protected:
-  static Quality run(const std::string& scenario, std::uint64_t seed, double seconds, const std::string& preset) {
+  // `sets`: parameters on top of the preset (to switch one extension off).
+  static Quality run(const std::string& scenario, std::uint64_t seed, double seconds, const std::string& preset,
+                     const std::vector<std::pair<std::string, std::string>>& sets = {}) {
     pltrack::test::TempDir tmp;
     SimRunOptions o;
     o.scenario = scenario;
@@ -103,6 +105,7 @@ class PresetQuality : public ::testing::Test {
     TrackOptions t;
     t.input = o.events_path;
     t.params = preset_params(preset);
+    for (const auto& [name, value] : sets) set_param(t.params, name, value);
     t.tracks_path = tmp.file("tracks.csv");
     run_track(t);
     return evaluate(read_tracks_csv(t.tracks_path), read_truth_csv(o.truth_path), {});
@@ -123,12 +126,53 @@ TEST_F(PresetQuality, ReversalsKeepOneIdPerLineWithTheRobustPreset) {
   EXPECT_GE(robust.mean_lifetime_s, 3.0);
 }
 
-TEST_F(PresetQuality, RopeYawHasFewerIdsAndLessSpuriousTimeWithTheRobustPreset) {
+// The rope swings at up to 550 px/s and turns every 0.33 s: the spec's
+// constant-velocity plane overshoots each turn and the rope gets a new ID;
+// the motion model's acceleration term follows it through the turns.
+TEST_F(PresetQuality, RopeYawKeepsOneIdThroughTheTurnsWithTheRobustPreset) {
   const Quality paper = run("rope-yaw", 7, 4.0, "paper");
   const Quality robust = run("rope-yaw", 7, 4.0, "robust");
-  EXPECT_LT(robust.ids_per_true_line, 0.6 * paper.ids_per_true_line) << paper.json({}) << robust.json({});
-  EXPECT_LT(robust.spurious_fraction, paper.spurious_fraction);
-  EXPECT_GT(robust.coverage, paper.coverage);
+  EXPECT_GT(paper.ids_per_true_line, 3.0) << paper.json({});
+  EXPECT_GT(paper.spurious_fraction, 0.2);
+  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
+  EXPECT_GE(robust.coverage, 0.9);
+  EXPECT_LE(robust.spurious_fraction, 0.1);
+  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+}
+
+// Under a 60 deg/s camera roll the plane fit (a fixed direction) lets the
+// far parts of each line leave the 1.8 px band: the lines break into pieces
+// that come and go. The motion model's rotation term keeps them whole.
+TEST_F(PresetQuality, FastTurnKeepsEachLineWholeWithTheRobustPreset) {
+  const Quality paper = run("fast-turn", 7, 4.0, "paper");
+  const Quality robust = run("fast-turn", 7, 4.0, "robust");
+  EXPECT_EQ(robust.true_lines, 3u);
+  EXPECT_GT(paper.ids_per_true_line, 4.0) << paper.json({});
+  EXPECT_GT(paper.spurious_fraction, 0.3);
+  EXPECT_GT(paper.angle_rmse_deg, 1.5);
+  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
+  EXPECT_GE(robust.coverage, 0.9);
+  EXPECT_LE(robust.spurious_fraction, 0.1);
+  EXPECT_LE(robust.position_rmse_px, 1.0);
+  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+}
+
+// Texture that lines up by chance (a chain of blobs) no longer becomes a
+// track: the robust preset's occupancy rule at initialization.
+TEST_F(PresetQuality, TextureBlobsBecomeFewerTracksWithTheOccupancyRule) {
+  const Quality robust = run("texture-clutter", 8, 5.0, "robust");
+  const Quality without = run("texture-clutter", 8, 5.0, "robust", {{"init_min_occupancy", "0"}});
+  EXPECT_GE(robust.coverage, 0.9) << robust.json({});
+  EXPECT_LT(robust.spurious_fraction, 0.5 * without.spurious_fraction) << without.json({});
+}
+
+// Crossing segments drop each other's events (§4); the spec's trim then
+// cuts a line at the crossing. Bridging crossings keeps more of each line.
+TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWhenCrossingsAreBridged) {
+  const Quality robust = run("dense-64", 7, 3.0, "robust");
+  const Quality without = run("dense-64", 7, 3.0, "robust", {{"bridge_crossings", "false"}});
+  EXPECT_GT(robust.coverage, without.coverage + 0.02) << robust.json({}) << without.json({});
+  EXPECT_LE(robust.spurious_fraction, 0.05);
 }
 
 TEST_F(PresetQuality, PowerlineFlightIsUnchangedByTheRobustPreset) {

@@ -8,4 +8,5 @@ pltrack_add_test(test_tracker
     test_checks.cpp
     test_cli.cpp
     test_match_index.cpp
+    test_extensions.cpp
   LIBS pltrack_pipeline pltrack_sim)
