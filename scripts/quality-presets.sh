@@ -9,6 +9,8 @@
 #   scripts/quality-presets.sh            # seeds 1-10, writes docs/quality.md
 #   scripts/quality-presets.sh --print    # only prints the table
 #   SEEDS=3 SCENARIOS="reversal rope-yaw" JOBS=2 scripts/quality-presets.sh --print
+#   PRESETS=robust scripts/quality-presets.sh --print && scripts/quality-presets.sh --table
+#                                         # re-runs one preset, then tabulates both
 #
 # Everything is deterministic: the same code gives the same table.
 set -euo pipefail
@@ -20,7 +22,9 @@ JOBS=${JOBS:-2}
 PRESETS=${PRESETS:-paper robust}
 SCENARIOS=${SCENARIOS:-powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn}
 PRINT_ONLY=0
+TABLE_ONLY=0
 [ "${1:-}" = "--print" ] && PRINT_ONLY=1
+[ "${1:-}" = "--table" ] && PRINT_ONLY=1 && TABLE_ONLY=1  # only tabulates the evaluations already under $OUT
 [ -x "$PLTRACK" ] || { echo "quality-presets: $PLTRACK not found (run scripts/build.sh or set PLTRACK)" >&2; exit 1; }
 mkdir -p "$OUT"
 export PLTRACK OUT PRESETS
@@ -42,9 +46,11 @@ one() {
 }
 export -f one
 
-for s in $SCENARIOS; do
-  for seed in $(seq 1 "$SEEDS"); do echo "$s $seed"; done
-done | xargs -P "$JOBS" -n 2 bash -c 'one "$0" "$1"'
+if [ "$TABLE_ONLY" = 0 ]; then
+  for s in $SCENARIOS; do
+    for seed in $(seq 1 "$SEEDS"); do echo "$s $seed"; done
+  done | xargs -P "$JOBS" -n 2 bash -c 'one "$0" "$1"'
+fi
 
 jget() { grep -o "\"$2\": [-0-9.a-z]*" "$1" | head -1 | sed 's/.*: //'; }
 

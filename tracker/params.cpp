@@ -207,10 +207,6 @@ Params preset_params(std::string_view name) {
     p.init_min_occupancy = 0.85;
     // Crossings (dense scenes): the trim does not cut a line where another crosses it.
     p.bridge_crossings = true;
-    // Re-association of a lost line's ID: wider gates than the hand-over's
-    // defaults (still far below the 55-60 px between neighbouring lines).
-    p.handover_angle_deg = 10.0;
-    p.handover_distance_px = 15.0;
     return p;
   }
   std::string known;
