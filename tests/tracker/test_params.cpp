@@ -99,7 +99,9 @@ TEST(Params, PaperPresetIsTheSpecAndRobustChangesOnlyWhatItDocuments) {
     if (spec[i].value != rob[i].value) differ += spec[i].name + " ";
   }
   // docs/algorithm.md, "Presets", lists exactly these.
-  EXPECT_EQ(differ, "neighbourhood_max_age_us id_handover birth_join_distance_px birth_join_min_dv_px_s ");
+  EXPECT_EQ(differ,
+            "neighbourhood_max_age_us id_handover birth_join_distance_px birth_join_min_dv_px_s motion_rotation "
+            "motion_acceleration motion_min_t init_min_occupancy bridge_crossings ");
   EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
 }
 
@@ -135,7 +137,8 @@ TEST(Params, EveryParameterIsRangeChecked) {
   EXPECT_NO_THROW(defaults.validate());
   for (const ParamInfo& i : list_params(defaults)) {
     if (i.name != "hibernation" && i.name != "flush_final_check" && i.name != "output_initializing" &&
-        i.name != "id_handover") {
+        i.name != "id_handover" && i.name != "motion_rotation" && i.name != "motion_acceleration" &&
+        i.name != "bridge_crossings") {  // the switches: true or false
       EXPECT_FALSE(i.range.empty()) << i.name << " has no range";
     }
   }
