@@ -93,7 +93,7 @@ const std::vector<Entry>& entries() {
       {"birth_join_min_dv_px_s", &Params::birth_join_min_dv_px_s, "... only when their speeds across the line differ by this, px/s (0: any)", kLength, true},
       {"motion_rotation", &Params::motion_rotation, "extension: line fits also model the angle's rate (turning lines)", kAny, true},
       {"motion_acceleration", &Params::motion_acceleration, "extension: line fits also model the acceleration across the line (reversals)", kAny, true},
-      {"motion_min_events", &Params::motion_min_events, "... the motion model needs this many events", {3, 1e9}, true},
+      {"motion_min_events", &Params::motion_min_events, "... the motion model needs this many events", {5, 1e9}, true},
       {"motion_min_span_us", &Params::motion_min_span_us, "... spanning at least this time", kTime, true},
       {"motion_max_turn_deg", &Params::motion_max_turn_deg, "... a predicted turn beyond this keeps the plane fit", kAngle, true},
       {"motion_max_shift_px", &Params::motion_max_shift_px, "... a predicted shift from the plane's prediction beyond this keeps the plane fit", kLength, true},

@@ -120,11 +120,11 @@ BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, bool
 }
 
 // Extension (bridge_crossings): where another line crosses this one, the
-// events of both lines match both and are dropped (§4), which leaves a gap
+// events there match both lines and are dropped (§4), which leaves a gap
 // that would cut the line in two at the trim of an ACTIVE line. The bins
-// where a crossing line takes events count as
-// filled (crossing lines with an ID only), between the line's own first and last bin; the run
-// found is then shrunk to the bins that hold events.
+// where a crossing line with an ID takes events count as filled, between
+// the line's own first and last bin; the run found is then shrunk to the
+// bins that hold the line's own events.
 BinRun TrackerCore::bridged_run(const Line& l, const Point2& m, Micros now, int max_empty) {
   const std::size_t own = bins_.size();
   if (own == 0) return longest_run_of_bins(bins_, max_empty, run_scratch_);
