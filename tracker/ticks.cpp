@@ -77,7 +77,14 @@ void TrackerCore::refresh(Micros now) {
   for (const Line& l : lines_) refits += l.dirty && l.events.size() >= 3;
   each_line(refits * kFitWork, [&](LineScratch&, std::size_t i) {
     Line& l = lines_[i];
-    if (l.dirty && l.events.size() >= 3) l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
+    if (l.dirty && l.events.size() >= 3) {
+      l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
+      // Extension: the fit moved to where the motion model puts the line in
+      // the middle of the next refit interval (a hibernated line stands still).
+      if (motion_.on() && l.state != LineState::Hibernated) {
+        l.fit = predict_motion(l.fit, l.events, now + params_.refit_interval_us / 2, motion_);
+      }
+    }
     l.dirty = false;
   });
   for (Cluster& c : clusters_) {
@@ -132,7 +139,7 @@ void TrackerCore::check_clusters(Micros now) {
 
 // Projects the line's events on its direction through m(now), into their
 // bins (s.bins), and returns the longest run of bins.
-BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, LineScratch& s) const {
+BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, LineScratch& s, bool bridge) const {
   const Point2 m = line_midpoint(l.geom, now);
   s.bins.resize(l.events.size());
   std::int64_t* out = s.bins.data();
@@ -147,7 +154,69 @@ BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, Line
   } else {
     for (const PointEvent& e : l.events) *out++ = bin_of(dx * (e.x - m.x) + dy * (e.y - m.y), bin);
   }
-  return longest_run_of_bins(s.bins, max_empty, s.runs);
+  s.own_bins = s.bins.size();
+  if (!bridge) return longest_run_of_bins(s.bins, max_empty, s.runs);
+  return bridged_run(l, m, now, max_empty, s);
+}
+
+// Extension (bridge_crossings): where another line crosses this one, the
+// events there match both lines and are dropped (§4), which leaves a gap
+// that would cut the line in two at the trim of an ACTIVE line. The bins
+// where a crossing line with an ID takes events count as filled, between
+// the line's own first and last bin; the run found is then shrunk to the
+// bins that hold the line's own events. Reads only what the per-line check
+// pass does not write (the other lines' id, fit and geometry), so it may
+// run in parallel with the other lines' checks.
+BinRun TrackerCore::bridged_run(const Line& l, const Point2& m, Micros now, int max_empty, LineScratch& s) const {
+  std::vector<std::int64_t>& bins = s.bins;
+  const std::size_t own = bins.size();
+  if (own == 0) return longest_run_of_bins(bins, max_empty, s.runs);
+  std::int64_t lo = bins[0], hi = bins[0];
+  for (const std::int64_t b : bins) {
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+  for (const Line& o : lines_) {
+    if (&o == &l || o.id < 0 || !o.geom.matchable || o.fit.degenerate) continue;  // established lines only
+    const double c = l.fit.dx * o.fit.dx + l.fit.dy * o.fit.dy;
+    if (!((c < 0 ? -c : c) < merge_rule_.cos_angle)) continue;  // nearly parallel: merging's business
+    // Where o's line crosses this one, along this one from m.
+    const Point2 mo = line_midpoint(o.geom, now);
+    const double ud = o.geom.ux * l.fit.dx + o.geom.uy * l.fit.dy;  // sin of the angle between them
+    const double at = (o.geom.ux * (mo.x - m.x) + o.geom.uy * (mo.y - m.y)) / ud;
+    const double rx = m.x + at * l.fit.dx - mo.x, ry = m.y + at * l.fit.dy - mo.y;
+    if (!(rx * rx + ry * ry < o.geom.reach * o.geom.reach)) continue;  // beyond o's reach: it takes no events there
+    const double half = params_.line_add_distance_px / (ud < 0 ? -ud : ud) + params_.bin_px;
+    const std::int64_t b0 = std::max(lo, bin_of(at - half, params_.bin_px));
+    const std::int64_t b1 = std::min(hi, bin_of(at + half, params_.bin_px));
+    for (std::int64_t b = b0; b <= b1; ++b) bins.push_back(b);
+  }
+  BinRun run = longest_run_of_bins(bins, max_empty, s.runs);
+  std::int64_t first = run.last + 1, last = run.first - 1;
+  for (std::size_t i = 0; i < own; ++i) {
+    const std::int64_t b = bins[i];
+    if (b < run.first || b > run.last) continue;
+    first = std::min(first, b);
+    last = std::max(last, b);
+  }
+  if (first > last) return BinRun{};
+  return BinRun{first, last};
+}
+
+// Extension (init_min_occupancy): whether enough of the run's bins hold
+// events, reading the bins of the connected_run call that found it.
+bool TrackerCore::run_occupied(const BinRun& run, LineScratch& s) const {
+  if (!(params_.init_min_occupancy > 0) || run.bins() <= 0) return true;
+  s.occupied.assign(static_cast<std::size_t>(run.bins()), false);
+  std::int64_t filled = 0;
+  for (std::size_t i = 0; i < s.own_bins; ++i) {  // the line's own events: a bridged crossing is not support
+    const std::int64_t b = s.bins[i];
+    if (b < run.first || b > run.last) continue;
+    const auto k = static_cast<std::size_t>(b - run.first);
+    if (!s.occupied[k]) ++filled;
+    s.occupied[k] = true;
+  }
+  return static_cast<double>(filled) >= params_.init_min_occupancy * static_cast<double>(run.bins());
 }
 
 // Keeps only the events inside `run`, reading the bins of the
@@ -172,7 +241,7 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
   bool became_active = false;
   if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
     const BinRun run = connected_run(l, now, params_.init_max_empty_bins, s);
-    if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px) {
+    if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && run_occupied(run, s)) {
       keep_run(l, run, s);
       l.state = LineState::Active;
       became_active = true;
@@ -181,7 +250,7 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
     }
   }
   if (!remove && l.state == LineState::Active && !became_active) {
-    keep_run(l, connected_run(l, now, trim_max_empty_, s), s);
+    keep_run(l, connected_run(l, now, trim_max_empty_, s, params_.bridge_crossings), s);
     remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
   }
   if (!remove && l.state == LineState::Hibernated) {

@@ -12,6 +12,7 @@
 #include "tracker/chain.hpp"
 #include "tracker/line_merge.hpp"
 #include "core/events.hpp"
+#include "tracker/motion.hpp"
 #include "tracker/objects.hpp"
 #include "tracker/parallel_loop.hpp"
 #include "tracker/params.hpp"
@@ -124,6 +125,8 @@ class TrackerCore {
   struct LineScratch {
     std::vector<std::int64_t> bins;  // of a line's events, in time order (connected_run)
     std::vector<std::int64_t> runs;
+    std::vector<bool> occupied;  // run_occupied
+    std::size_t own_bins = 0;    // bins[0, own_bins): the line's events; after them: bridged crossings
   };
   // Calls body(scratch, i) for every line i, through the loop when one is set
   // and `work` (about the events the calls visit) is worth the hand-over.
@@ -131,7 +134,9 @@ class TrackerCore {
   // The per-line part of check_lines: may touch only `line` and `s`.
   enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
   LineCheck check_line(Line& line, Micros now, LineScratch& s) const;
-  BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s) const;
+  BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s, bool bridge = false) const;
+  BinRun bridged_run(const Line& line, const Point2& m, Micros now, int max_empty, LineScratch& s) const;
+  bool run_occupied(const BinRun& run, LineScratch& s) const;
   static void keep_run(Line& line, const BinRun& run, const LineScratch& s);
 
   SensorSize sensor_;
@@ -142,6 +147,7 @@ class TrackerCore {
   double cos_cluster_merge_;
   MergeRule merge_rule_;
   int trim_max_empty_;
+  MotionModel motion_;
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;

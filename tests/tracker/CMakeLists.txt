@@ -9,4 +9,5 @@ pltrack_add_test(test_tracker
     test_cli.cpp
     test_match_index.cpp
     test_parallel_loop.cpp
+    test_extensions.cpp
   LIBS pltrack_pipeline pltrack_sim)
