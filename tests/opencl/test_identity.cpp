@@ -6,123 +6,37 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <set>
+#include <map>
+#include <string>
+#include <tuple>
 
 #include "host/opencl_backend.hpp"
-#include "io/reader.hpp"
-#include "io/writer.hpp"
 #include "opencl_support.hpp"
-#include "pipeline/recorder.hpp"
-#include "pipeline/track_run.hpp"
 #include "reference/reference_backend.hpp"
-#include "tracker/tracker.hpp"
-#include "sim/sim_run.hpp"
-#include "tests/support/cli.hpp"
+#include "tests/support/event_files.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/tracker_run.hpp"
 
 namespace pltrack {
 namespace {
 
 const std::size_t kBatchSizes[] = {1, 7, 4096, 1000000};
 
-// Members only one backend has, or that measure time.
-bool ignored_member(const std::string& key) {
-  static const std::set<std::string> reference_side = {"backend", "wall_s", "events_per_s"};
-  return reference_side.count(key) > 0;
-}
-
-struct RunOutput {
-  std::string tracks, labels;
-  std::map<std::string, std::string> summary;
-  std::map<std::string, std::string> all;  // with the backend's own members
-};
-
-RunOutput run_file(const std::string& input, const std::string& backend, std::size_t batch, const test::TempDir& tmp,
-                   const Params& params = {}, const BackendOptions& backend_options = {}) {
-  TrackOptions o;
-  o.input = input;
-  o.backend = backend;
-  o.backend_options = backend_options;
-  o.batch = batch;
-  o.params = params;
-  o.tracks_path = tmp.file("tracks-" + backend + ".csv");
-  o.labels_path = tmp.file("labels-" + backend + ".csv");
-  o.summary_path = tmp.file("summary-" + backend + ".json");
-  const TrackFigures f = run_track(o);
-  RunOutput out;
-  out.tracks = test::read_file(o.tracks_path);
-  out.labels = test::read_file(o.labels_path);
-  out.all = test::json_members(f.summary_json);
-  for (const auto& [k, v] : out.all) {
-    if (!ignored_member(k)) out.summary[k] = v;
-  }
-  return out;
-}
-
 // Expects byte-identical outputs; returns the opencl run's members.
 std::map<std::string, std::string> expect_identical_file(const std::string& input, std::size_t batch,
                                                          const std::string& what, const test::TempDir& tmp,
                                                          const Params& params = {},
                                                          const BackendOptions& backend_options = {}) {
-  const RunOutput ref = run_file(input, "reference", batch, tmp, params);
-  const RunOutput ocl = run_file(input, "opencl", batch, tmp, params, backend_options);
-  EXPECT_EQ(ocl.all.at("backend"), "\"opencl\"");
-  EXPECT_TRUE(ref.tracks == ocl.tracks) << what << ": tracks CSV differs (" << ref.tracks.size() << " vs "
-                                        << ocl.tracks.size() << " bytes)";
-  if (ref.labels != ocl.labels) {
-    std::size_t line = 0, i = 0;
-    while (i < ref.labels.size() && i < ocl.labels.size() && ref.labels[i] == ocl.labels[i]) line += ref.labels[i++] == '\n';
-    ADD_FAILURE() << what << ": labels CSV differs from line " << line + 1;
-  }
-  for (const auto& [k, v] : ref.summary) {
-    const auto it = ocl.summary.find(k);
-    if (it == ocl.summary.end()) {
-      ADD_FAILURE() << what << ": summary member " << k << " missing";
-    } else {
-      EXPECT_EQ(it->second, v) << what << ": summary member " << k;
-    }
-  }
+  const test::TrackedFile ref = test::track_file(input, "reference", batch, tmp, params, {}, true);
+  const test::TrackedFile ocl = test::track_file(input, "opencl", batch, tmp, params, backend_options, true);
+  test::expect_same_outputs(ref, ocl, "opencl", what);
   return ocl.all;
-}
-
-// The first n events of a file, as a pltrack binary file.
-std::string prefix_file(const std::string& input, std::size_t n, const test::TempDir& tmp, const std::string& name) {
-  auto r = io::open_events(input);
-  const std::string out = tmp.file(name + ".bin");
-  auto w = io::open_writer(out, r->sensor());
-  EventBatch b;
-  std::size_t left = n;
-  while (left > 0 && r->next_batch(b, std::min<std::size_t>(left, 65536))) {
-    w->write(b);
-    left -= b.size();
-  }
-  w->finish();
-  return out;
-}
-
-std::vector<std::string> readable_shared_files() {
-  std::vector<std::string> files;
-  if (!std::filesystem::exists(test::data_dir())) return files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::data_dir())) {
-    if (!entry.is_regular_file()) continue;
-    try {
-      // Whatever the readers of this build can read to the end.
-      auto r = io::open_events(entry.path().string());
-      EventBatch b;
-      while (r->next_batch(b, 1 << 16)) {
-      }
-      files.push_back(entry.path().string());
-    } catch (const std::exception&) {
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
 }
 
 TEST(OpenClIdentity, EverySharedRecordingEveryBatchSize) {
   PLTRACK_REQUIRE_OPENCL(rt);
   PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
-  const std::vector<std::string> files = readable_shared_files();
+  const std::vector<std::string> files = test::readable_shared_files();
   ASSERT_GE(files.size(), 6u) << "the text recordings at least must be readable";
   test::TempDir tmp;
   for (const std::string& f : files) {
@@ -131,8 +45,8 @@ TEST(OpenClIdentity, EverySharedRecordingEveryBatchSize) {
       // One microbatch (one kernel launch) per event or seven: a prefix
       // keeps the run short; larger batches run the whole recording.
       std::string input = f;
-      if (batch == 1) input = prefix_file(f, 8000, tmp, "prefix");
-      if (batch == 7) input = prefix_file(f, 40000, tmp, "prefix");
+      if (batch == 1) input = test::prefix_file(f, 8000, tmp, "prefix");
+      if (batch == 7) input = test::prefix_file(f, 40000, tmp, "prefix");
       SCOPED_TRACE(name + " batch " + std::to_string(batch));
       expect_identical_file(input, batch, name + " batch " + std::to_string(batch), tmp);
       if (batch >= 4096) {  // the match kernel too (a CPU device matches on the host by default)
@@ -183,55 +97,28 @@ TEST(OpenClIdentity, SimulatedScenariosManySeeds) {
       // commit and ticks, and must not move a verdict.
       const char* preset = seed % 2 ? "robust" : "paper";
       test::TempDir tmp;
-      sim::SimRunOptions so;
-      so.scenario = c.scenario;
-      so.seed = seed;
-      so.duration_s = c.seconds;
-      so.events_path = tmp.file("sim.bin");
-      sim::simulate_files(so);
+      const std::string events = test::simulate_file(tmp, "sim.bin", c.scenario, c.seconds, seed);
       for (const std::size_t batch : {std::size_t{4096}, std::size_t{1000000}}) {
         const std::string what = std::string(c.scenario) + " seed " + std::to_string(seed) + " batch " +
                                  std::to_string(batch) + " preset " + preset;
         SCOPED_TRACE(what);
-        expect_identical_file(so.events_path, batch, what, tmp, preset_params(preset));
+        expect_identical_file(events, batch, what, tmp, preset_params(preset));
         BackendOptions kernel;  // and every microbatch by the match kernel
         kernel.opencl_match_min = 0;
-        expect_identical_file(so.events_path, batch, what + " kernel matching", tmp, preset_params(preset), kernel);
+        expect_identical_file(events, batch, what + " kernel matching", tmp, preset_params(preset), kernel);
       }
     }
   }
 }
 
 // In-memory runs of the synthetic generator: every label and track row.
-class Capture final : public TrackerObserver {
- public:
-  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
-    labels += std::to_string(index) + ',' + label_name(label) + ',' + std::to_string(object) + '\n';
-  }
-  void on_track(const TrackRow& r) override { append_track_csv(tracks, r); }
-  std::string labels, tracks;
-};
-
-std::pair<std::string, std::string> run_stream(const EventBatch& s, SensorSize sensor, const Params& p,
-                                               std::unique_ptr<Backend> backend, std::size_t batch, std::size_t push) {
-  Capture cap;
-  Tracker tr(sensor, p, std::move(backend), &cap, batch);
-  for (std::size_t b = 0; b < s.size(); b += push) {
-    EventBatch part;
-    for (std::size_t i = b; i < std::min(s.size(), b + push); ++i) part.push_back(s[i]);
-    tr.push(part);
-  }
-  tr.finish();
-  return {cap.labels, cap.tracks};
-}
+using test::run_stream;
 
 TEST(OpenClIdentity, SyntheticLinesManySeedsAndParameters) {
   PLTRACK_REQUIRE_OPENCL(rt);
   std::size_t tracks_seen = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    test::SynthOptions so;
-    so.lines = 3 + static_cast<int>(seed % 6);
-    so.duration_us = 250000;
+    const test::SynthOptions so = test::synth_options(3 + static_cast<int>(seed % 6), 250000);
     const EventBatch s = test::synth_stream(seed, so);
     Params p = preset_params(seed % 2 ? "robust" : "paper");
     if (seed % 3 == 1) p.hibernation = false;
@@ -254,17 +141,6 @@ TEST(OpenClIdentity, SyntheticLinesManySeedsAndParameters) {
   EXPECT_GT(tracks_seen, 20u) << "the synthetic streams must produce tracks, or the test proves little";
 }
 
-// The first n events of a file, in memory.
-EventBatch load_prefix(const std::string& path, std::size_t n, SensorSize& sensor) {
-  auto r = io::open_events(path);
-  sensor = r->sensor();
-  EventBatch all, b;
-  while (all.size() < n && r->next_batch(b, std::min<std::size_t>(n - all.size(), 65536))) {
-    for (std::size_t i = 0; i < b.size(); ++i) all.push_back(b[i]);
-  }
-  return all;
-}
-
 struct PathRun {
   std::string labels, tracks;
   opencl::OpenClCounters counters;
@@ -272,17 +148,12 @@ struct PathRun {
 
 PathRun run_paths(const EventBatch& s, SensorSize sensor, const Params& p, const opencl::OpenClOptions& oo,
                   const std::shared_ptr<const opencl::Runtime>& rt, std::size_t batch, std::size_t push) {
-  Capture cap;
   auto owned = std::make_unique<opencl::OpenClBackend>(rt, sensor, p, oo);
   const opencl::OpenClBackend& backend = *owned;
-  Tracker tr(sensor, p, std::move(owned), &cap, batch);
-  for (std::size_t b = 0; b < s.size(); b += push) {
-    EventBatch part;
-    for (std::size_t i = b; i < std::min(s.size(), b + push); ++i) part.push_back(s[i]);
-    tr.push(part);
-  }
-  tr.finish();
-  return {cap.labels, cap.tracks, backend.counters()};
+  PathRun out;
+  std::tie(out.labels, out.tracks) = run_stream(s, sensor, p, std::move(owned), batch, push,
+                                                [&](const Tracker&) { out.counters = backend.counters(); });
+  return out;
 }
 
 // Every way the backend can produce a verdict, on real events: microbatches
@@ -298,8 +169,9 @@ TEST(OpenClIdentity, EveryPathEveryBatchSize) {
   using opencl::FilterKernels;
   using opencl::OpenClOptions;
   const Params p;
-  SensorSize sensor;
-  const EventBatch full = load_prefix(test::data_file("davis346_apriltag.txt"), 1u << 30, sensor);
+  const test::LoadedEvents apriltag = test::read_events(test::data_file("davis346_apriltag.txt"), 1u << 30);
+  const EventBatch& full = apriltag.events;
+  const SensorSize sensor = apriltag.sensor;
   ASSERT_GT(full.size(), 500000u);
   struct Case {
     const char* name;

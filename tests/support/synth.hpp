@@ -29,6 +29,14 @@ struct SynthOptions {
   Micros t0 = 1000000;
 };
 
+// The default options with `lines` lines over `duration_us`.
+inline SynthOptions synth_options(int lines, Micros duration_us) {
+  SynthOptions o;
+  o.lines = lines;
+  o.duration_us = duration_us;
+  return o;
+}
+
 inline EventBatch synth_stream(std::uint64_t seed, const SynthOptions& o = {}) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);

@@ -11,17 +11,12 @@
 #include <set>
 
 #include "io/input_error.hpp"
-#include "io/reader.hpp"
-#include "io/writer.hpp"
-#include "pipeline/recorder.hpp"
-#include "pipeline/track_run.hpp"
 #include "reference/reference_backend.hpp"
-#include "sim/sim_run.hpp"
 #include "tbb/tbb_backend.hpp"
-#include "tests/support/cli.hpp"
+#include "tests/support/event_files.hpp"
 #include "tests/support/synth.hpp"
 #include "tests/support/test_data.hpp"
-#include "tracker/tracker.hpp"
+#include "tests/support/tracker_run.hpp"
 
 namespace pltrack {
 namespace {
@@ -29,88 +24,17 @@ namespace {
 const std::size_t kBatchSizes[] = {1, 7, 4096, 1000000};
 const int kThreads[] = {1, 2, 3, 8};
 
-struct RunOutput {
-  std::string tracks, labels;
-  std::map<std::string, std::string> summary;  // without the members that name the backend or measure time
-  std::map<std::string, std::string> all;
-};
-
-RunOutput run_file(const std::string& input, const std::string& backend, std::size_t batch, int threads,
-                   const test::TempDir& tmp) {
-  static const std::set<std::string> ignored = {"backend", "wall_s", "events_per_s"};
-  TrackOptions o;
-  o.input = input;
-  o.backend = backend;
-  o.batch = batch;
-  o.backend_options.threads = threads;
-  o.tracks_path = tmp.file("tracks-" + backend + ".csv");
-  o.labels_path = tmp.file("labels-" + backend + ".csv");
-  const TrackFigures f = run_track(o);
-  RunOutput out;
-  out.tracks = test::read_file(o.tracks_path);
-  out.labels = test::read_file(o.labels_path);
-  out.all = test::json_members(f.summary_json);
-  for (const auto& [k, v] : out.all) {
-    if (!ignored.count(k)) out.summary[k] = v;
-  }
-  return out;
-}
-
-void expect_same(const RunOutput& ref, const RunOutput& tbb, const std::string& what) {
-  EXPECT_EQ(tbb.all.at("backend"), "\"tbb\"");
-  EXPECT_TRUE(ref.tracks == tbb.tracks) << what << ": tracks CSV differs (" << ref.tracks.size() << " vs "
-                                        << tbb.tracks.size() << " bytes)";
-  if (ref.labels != tbb.labels) {
-    std::size_t line = 0, i = 0;
-    while (i < ref.labels.size() && i < tbb.labels.size() && ref.labels[i] == tbb.labels[i]) line += ref.labels[i++] == '\n';
-    ADD_FAILURE() << what << ": labels CSV differs from line " << line + 1;
-  }
-  for (const auto& [k, v] : ref.summary) {
-    const auto it = tbb.summary.find(k);
-    if (it == tbb.summary.end()) {
-      ADD_FAILURE() << what << ": summary member " << k << " missing";
-    } else {
-      EXPECT_EQ(it->second, v) << what << ": summary member " << k;
-    }
-  }
-}
-
-// The first n events of a file, as a pltrack binary file.
-std::string prefix_file(const std::string& input, std::size_t n, const test::TempDir& tmp, const std::string& name) {
-  auto r = io::open_events(input);
-  const std::string out = tmp.file(name + ".bin");
-  auto w = io::open_writer(out, r->sensor());
-  EventBatch b;
-  std::size_t left = n;
-  while (left > 0 && r->next_batch(b, std::min<std::size_t>(left, 65536))) {
-    w->write(b);
-    left -= b.size();
-  }
-  w->finish();
-  return out;
-}
-
-std::vector<std::string> readable_shared_files() {
-  std::vector<std::string> files;
-  if (!std::filesystem::exists(test::data_dir())) return files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::data_dir())) {
-    if (!entry.is_regular_file()) continue;
-    try {
-      auto r = io::open_events(entry.path().string());
-      EventBatch b;
-      while (r->next_batch(b, 1 << 16)) {
-      }
-      files.push_back(entry.path().string());
-    } catch (const std::exception&) {
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
+// A whole run through run_track with `threads` threads (0: the backend's default).
+test::TrackedFile run_file(const std::string& input, const std::string& backend, std::size_t batch, int threads,
+                           const test::TempDir& tmp) {
+  BackendOptions bo;
+  bo.threads = threads;
+  return test::track_file(input, backend, batch, tmp, {}, bo);
 }
 
 TEST(TbbIdentity, EverySharedRecordingEveryBatchSizeAndThreadCount) {
   PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
-  const std::vector<std::string> files = readable_shared_files();
+  const std::vector<std::string> files = test::readable_shared_files();
   ASSERT_GE(files.size(), 6u) << "the text recordings at least must be readable";
   test::TempDir tmp;
   for (const std::string& f : files) {
@@ -118,13 +42,13 @@ TEST(TbbIdentity, EverySharedRecordingEveryBatchSizeAndThreadCount) {
     for (const std::size_t batch : kBatchSizes) {
       // Microbatches of one or seven events: a prefix keeps the run short.
       std::string input = f;
-      if (batch == 1) input = prefix_file(f, 8000, tmp, "prefix");
-      if (batch == 7) input = prefix_file(f, 40000, tmp, "prefix");
-      const RunOutput ref = run_file(input, "reference", batch, 0, tmp);
+      if (batch == 1) input = test::prefix_file(f, 8000, tmp, "prefix");
+      if (batch == 7) input = test::prefix_file(f, 40000, tmp, "prefix");
+      const test::TrackedFile ref = run_file(input, "reference", batch, 0, tmp);
       for (const int threads : kThreads) {
         const std::string what = name + " batch " + std::to_string(batch) + " threads " + std::to_string(threads);
         SCOPED_TRACE(what);
-        expect_same(ref, run_file(input, "tbb", batch, threads, tmp), what);
+        test::expect_same_outputs(ref, run_file(input, "tbb", batch, threads, tmp), "tbb", what);
       }
     }
   }
@@ -142,19 +66,14 @@ TEST(TbbIdentity, SimulatedScenariosManySeeds) {
   for (const Case& c : cases) {
     for (std::uint64_t seed = 1; seed <= c.seeds; ++seed) {
       test::TempDir tmp;
-      sim::SimRunOptions so;
-      so.scenario = c.scenario;
-      so.seed = seed;
-      so.duration_s = c.seconds;
-      so.events_path = tmp.file("sim.bin");
-      sim::simulate_files(so);
+      const std::string events = test::simulate_file(tmp, "sim.bin", c.scenario, c.seconds, seed);
       for (const std::size_t batch : {std::size_t{4096}, std::size_t{1000000}}) {
-        const RunOutput ref = run_file(so.events_path, "reference", batch, 0, tmp);
+        const test::TrackedFile ref = run_file(events, "reference", batch, 0, tmp);
         const int threads = kThreads[run++ % 4];
         const std::string what = std::string(c.scenario) + " seed " + std::to_string(seed) + " batch " +
                                  std::to_string(batch) + " threads " + std::to_string(threads);
         SCOPED_TRACE(what);
-        expect_same(ref, run_file(so.events_path, "tbb", batch, threads, tmp), what);
+        test::expect_same_outputs(ref, run_file(events, "tbb", batch, threads, tmp), "tbb", what);
       }
     }
   }
@@ -164,19 +83,15 @@ TEST(TbbIdentity, PipelinedShortStreams) {
   // run_track drives the tbb backend through the pipeline (decoding,
   // filtering ahead, tracking); short streams keep this quick under TSan.
   test::TempDir tmp;
-  sim::SimRunOptions so;
-  so.scenario = "dense-64";
-  so.duration_s = 0.15;
-  so.events_path = tmp.file("sim.bin");
-  sim::simulate_files(so);
-  const std::string input = prefix_file(so.events_path, 60000, tmp, "short");
+  const std::string input =
+      test::prefix_file(test::simulate_file(tmp, "sim.bin", "dense-64", 0.15), 60000, tmp, "short");
   for (const std::size_t batch : {std::size_t{4096}, std::size_t{70000}}) {
-    const RunOutput ref = run_file(input, "reference", batch, 0, tmp);
+    const test::TrackedFile ref = run_file(input, "reference", batch, 0, tmp);
     EXPECT_GT(std::stoull(ref.summary.at("clusters_created")), 10u);
     for (const int threads : {2, 3, 8}) {
       const std::string what = "batch " + std::to_string(batch) + " threads " + std::to_string(threads);
       SCOPED_TRACE(what);
-      expect_same(ref, run_file(input, "tbb", batch, threads, tmp), what);
+      test::expect_same_outputs(ref, run_file(input, "tbb", batch, threads, tmp), "tbb", what);
     }
   }
 }
@@ -186,12 +101,8 @@ TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
   // the decoding stage's error reaches the caller as the reference's
   // InputError, with every thread count.
   test::TempDir tmp;
-  sim::SimRunOptions so;
-  so.scenario = "powerline-flight";
-  so.duration_s = 1.5;
-  so.events_path = tmp.file("sim.bin");
-  sim::simulate_files(so);
-  const std::string input = prefix_file(so.events_path, 150000, tmp, "bad");
+  const std::string input =
+      test::prefix_file(test::simulate_file(tmp, "sim.bin", "powerline-flight", 1.5), 150000, tmp, "bad");
   {
     std::ofstream out(input, std::ios::binary | std::ios::app);
     const std::uint64_t w = (std::uint64_t{2000000} & 0xFFFFFFFFFFull) | (std::uint64_t{4000} << 40) | (std::uint64_t{10} << 52);
@@ -211,34 +122,12 @@ TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
 }
 
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
-class Capture final : public TrackerObserver {
- public:
-  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
-    labels += std::to_string(index) + ',' + label_name(label) + ',' + std::to_string(object) + '\n';
-  }
-  void on_track(const TrackRow& r) override { append_track_csv(tracks, r); }
-  std::string labels, tracks;
-};
-
-std::pair<std::string, std::string> run_stream(const EventBatch& s, SensorSize sensor, const Params& p,
-                                               std::unique_ptr<Backend> backend, std::size_t batch, std::size_t push) {
-  Capture cap;
-  Tracker tr(sensor, p, std::move(backend), &cap, batch);
-  for (std::size_t b = 0; b < s.size(); b += push) {
-    EventBatch part;
-    for (std::size_t i = b; i < std::min(s.size(), b + push); ++i) part.push_back(s[i]);
-    tr.push(part);
-  }
-  tr.finish();
-  return {cap.labels, cap.tracks};
-}
+using test::run_stream;
 
 TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
   std::size_t tracks_seen = 0;
   for (std::uint64_t seed = 1; seed <= 32; ++seed) {
-    test::SynthOptions so;
-    so.lines = 3 + static_cast<int>(seed % 6);
-    so.duration_us = 250000;
+    const test::SynthOptions so = test::synth_options(3 + static_cast<int>(seed % 6), 250000);
     const EventBatch s = test::synth_stream(seed, so);
     Params p;
     if (seed % 3 == 1) p.hibernation = false;
@@ -273,20 +162,13 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
   // extents run on the arena's threads (loop_min_work 0: every tick), with
   // both filters; the bytes must stay the reference's.
   test::TempDir tmp;
-  sim::SimRunOptions so;
-  so.scenario = "dense-64";
-  so.duration_s = 0.3;
-  so.events_path = tmp.file("dense.bin");
-  sim::simulate_files(so);
-  auto r = io::open_events(so.events_path);
-  EventBatch s, b;
-  while (r->next_batch(b, 1 << 16)) {
-    for (std::size_t i = 0; i < b.size(); ++i) s.push_back(b[i]);
-  }
+  const test::LoadedEvents dense = test::simulate_events(tmp, "dense.bin", "dense-64", 0.3);
+  const EventBatch& s = dense.events;
+  const SensorSize sensor = dense.sensor;
   // Two thread counts per preset keep this short under TSan.
   for (const char* preset : {"paper", "robust"}) {
     const Params p = preset_params(preset);
-    const auto ref = run_stream(s, r->sensor(), p, std::make_unique<ReferenceBackend>(r->sensor(), p), 4096, 65536);
+    const auto ref = run_stream(s, sensor, p, std::make_unique<ReferenceBackend>(sensor, p), 4096, 65536);
     EXPECT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 200);
     for (const int threads : std::string(preset) == "paper" ? std::array{1, 2} : std::array{3, 8}) {
       TbbOptions to;
@@ -294,7 +176,7 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
       to.loop_min_work = 0;
       to.helper_min_events = 0;
       to.tile_filter_min_threads = threads % 2 ? 1 : 8;
-      const auto tbb = run_stream(s, r->sensor(), p, std::make_unique<TbbBackend>(r->sensor(), p, to), 4096, 65536);
+      const auto tbb = run_stream(s, sensor, p, std::make_unique<TbbBackend>(sensor, p, to), 4096, 65536);
       EXPECT_TRUE(ref.first == tbb.first) << preset << ", threads " << threads << ": labels differ";
       EXPECT_TRUE(ref.second == tbb.second) << preset << ", threads " << threads << ": tracks differ";
     }
@@ -305,9 +187,7 @@ TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
   // One microbatch per tick interval and no grid rebuilds inside it: the
   // commit must find clusters and lines created earlier in the same
   // microbatch, or the labels would differ.
-  test::SynthOptions so;
-  so.lines = 12;
-  so.duration_us = 600000;
+  const test::SynthOptions so = test::synth_options(12, 600000);
   const EventBatch s = test::synth_stream(77, so);
   Params p;
   TbbOptions to;
@@ -315,15 +195,16 @@ TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
   to.max_new_objects = 1000000;
   auto backend = std::make_unique<TbbBackend>(so.sensor, p, to);
   const TbbBackend* tb = backend.get();
-  Capture cap;
-  Tracker tr(so.sensor, p, std::move(backend), &cap, 1 << 20);
-  tr.push(s);
-  tr.finish();
+  std::uint64_t new_object_tests = 0, clusters_created = 0;
+  const auto tbb = run_stream(s, so.sensor, p, std::move(backend), 1 << 20, test::kWholeStream, [&](const Tracker& tr) {
+    new_object_tests = tb->counters().new_object_tests;
+    clusters_created = tr.core().counts().clusters_created;
+  });
   const auto ref = run_stream(s, so.sensor, p, std::make_unique<ReferenceBackend>(so.sensor, p), 1 << 20, 1 << 20);
-  EXPECT_TRUE(ref.first == cap.labels);
-  EXPECT_TRUE(ref.second == cap.tracks);
-  EXPECT_GT(tb->counters().new_object_tests, 200u);  // of the new objects listed in the events' cells
-  EXPECT_GT(tr.core().counts().clusters_created, 20u);
+  EXPECT_TRUE(ref.first == tbb.first);
+  EXPECT_TRUE(ref.second == tbb.second);
+  EXPECT_GT(new_object_tests, 200u);  // of the new objects listed in the events' cells
+  EXPECT_GT(clusters_created, 20u);
 }
 
 }  // namespace

@@ -82,9 +82,7 @@ class ProbingBackend final : public Backend {
 TEST(MatchGrid, EqualsTheReferenceMatchStepOnTrackerStates) {
   ProbeCounts total;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    test::SynthOptions so;
-    so.lines = 4 + static_cast<int>(seed % 5);
-    so.duration_us = 300000;
+    const test::SynthOptions so = test::synth_options(4 + static_cast<int>(seed % 5), 300000);
     const EventBatch s = test::synth_stream(seed, so);
     Params p;
     if (seed % 2 == 0) p.hibernation = false;

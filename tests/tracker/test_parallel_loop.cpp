@@ -11,12 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "io/reader.hpp"
-#include "pipeline/recorder.hpp"
 #include "reference/reference_backend.hpp"
-#include "sim/sim_run.hpp"
+#include "tests/support/event_files.hpp"
 #include "tests/support/synth.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/tracker_run.hpp"
 #include "tracker/parallel_loop.hpp"
 #include "tracker/tracker.hpp"
 
@@ -64,29 +63,12 @@ class LoopedReference final : public Backend {
   ParallelLoop& loop_;
 };
 
-class Capture final : public TrackerObserver {
- public:
-  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
-    labels += std::to_string(index) + ',' + label_name(label) + ',' + std::to_string(object) + '\n';
-  }
-  void on_track(const TrackRow& r) override { append_track_csv(tracks, r); }
-  std::string labels, tracks;
-};
-
-std::pair<std::string, std::string> run(const EventBatch& s, SensorSize sensor, const Params& p, std::unique_ptr<Backend> b) {
-  Capture cap;
-  Tracker tr(sensor, p, std::move(b), &cap, 4096);
-  tr.push(s);
-  tr.finish();
-  return {cap.labels, cap.tracks};
-}
-
 // Returns how many loops went through the scrambled loop.
 std::uint64_t expect_same_through_loop(const EventBatch& s, SensorSize sensor, const Params& p, const std::string& what,
                                        std::size_t* rows = nullptr) {
   ScrambledLoop loop;
-  const auto plain = run(s, sensor, p, std::make_unique<ReferenceBackend>(sensor, p));
-  const auto looped = run(s, sensor, p, std::make_unique<LoopedReference>(sensor, p, loop));
+  const auto plain = test::run_stream(s, sensor, p, std::make_unique<ReferenceBackend>(sensor, p), 4096);
+  const auto looped = test::run_stream(s, sensor, p, std::make_unique<LoopedReference>(sensor, p, loop), 4096);
   EXPECT_TRUE(plain.first == looped.first) << what << ": labels differ";
   EXPECT_TRUE(plain.second == looped.second) << what << ": track rows differ";
   if (rows) *rows += static_cast<std::size_t>(std::count(plain.second.begin(), plain.second.end(), '\n'));
@@ -97,9 +79,7 @@ TEST(ParallelLoop, ChecksInAnyOrderGiveTheSameOutputsOnSyntheticStreams) {
   std::size_t rows = 0;
   std::uint64_t loops = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    test::SynthOptions so;
-    so.lines = 4 + static_cast<int>(seed % 9);
-    so.duration_us = 300000;
+    const test::SynthOptions so = test::synth_options(4 + static_cast<int>(seed % 9), 300000);
     const EventBatch s = test::synth_stream(seed, so);
     Params p;
     if (seed % 3 == 0) p.hibernation = false;
@@ -116,19 +96,10 @@ TEST(ParallelLoop, ChecksInAnyOrderGiveTheSameOutputsOnManyLines) {
   // dense-64: dozens of lines at every check, with trimming, merges and deletions.
   for (const char* preset : {"paper", "robust"}) {
     test::TempDir tmp;
-    sim::SimRunOptions so;
-    so.scenario = "dense-64";
-    so.duration_s = 0.4;
-    so.events_path = tmp.file("dense.bin");
-    sim::simulate_files(so);
-    auto r = io::open_events(so.events_path);
-    EventBatch all, b;
-    while (r->next_batch(b, 1 << 16)) {
-      for (std::size_t i = 0; i < b.size(); ++i) all.push_back(b[i]);
-    }
+    const test::LoadedEvents dense = test::simulate_events(tmp, "dense.bin", "dense-64", 0.4);
     std::size_t rows = 0;
-    const std::uint64_t loops =
-        expect_same_through_loop(all, r->sensor(), preset_params(preset), std::string("dense-64, ") + preset, &rows);
+    const std::uint64_t loops = expect_same_through_loop(dense.events, dense.sensor, preset_params(preset),
+                                                         std::string("dense-64, ") + preset, &rows);
     EXPECT_GT(rows, 200u);
     EXPECT_GT(loops, 100u);
   }
