@@ -110,19 +110,33 @@ class PresetQuality : public ::testing::Test {
     run_track(t);
     return evaluate(read_tracks_csv(t.tracks_path), read_truth_csv(o.truth_path), {});
   }
+  // The same stream with the spec's preset and with the robust one.
+  struct Presets {
+    Quality paper, robust;
+  };
+  static Presets run_presets(const std::string& scenario, std::uint64_t seed, double seconds) {
+    return {run(scenario, seed, seconds, "paper"), run(scenario, seed, seconds, "robust")};
+  }
+  // What the robust preset keeps on the hard streams: about one ID per
+  // line, the lines covered, few spurious tracks, small errors (the
+  // position error only where `position` is set).
+  static void expect_robust_bounds(const Quality& robust, bool position = true) {
+    EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
+    EXPECT_GE(robust.coverage, 0.9);
+    EXPECT_LE(robust.spurious_fraction, 0.1);
+    if (position) {
+      EXPECT_LE(robust.position_rmse_px, 1.0);
+    }
+    EXPECT_LE(robust.angle_rmse_deg, 1.0);
+  }
 };
 
 TEST_F(PresetQuality, ReversalsKeepOneIdPerLineWithTheRobustPreset) {
-  const Quality paper = run("reversal", 7, 4.0, "paper");
-  const Quality robust = run("reversal", 7, 4.0, "robust");
+  const auto [paper, robust] = run_presets("reversal", 7, 4.0);
   EXPECT_EQ(robust.true_lines, 3u);
   EXPECT_GT(paper.ids_per_true_line, 4.0) << paper.json({});
   EXPECT_GT(paper.spurious_fraction, 0.2);
-  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
-  EXPECT_GE(robust.coverage, 0.9);
-  EXPECT_LE(robust.spurious_fraction, 0.1);
-  EXPECT_LE(robust.position_rmse_px, 1.0);
-  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+  expect_robust_bounds(robust);
   EXPECT_GE(robust.mean_lifetime_s, 3.0);
 }
 
@@ -130,31 +144,22 @@ TEST_F(PresetQuality, ReversalsKeepOneIdPerLineWithTheRobustPreset) {
 // constant-velocity plane overshoots each turn and the rope gets a new ID;
 // the motion model's acceleration term follows it through the turns.
 TEST_F(PresetQuality, RopeYawKeepsOneIdThroughTheTurnsWithTheRobustPreset) {
-  const Quality paper = run("rope-yaw", 7, 4.0, "paper");
-  const Quality robust = run("rope-yaw", 7, 4.0, "robust");
+  const auto [paper, robust] = run_presets("rope-yaw", 7, 4.0);
   EXPECT_GT(paper.ids_per_true_line, 3.0) << paper.json({});
   EXPECT_GT(paper.spurious_fraction, 0.2);
-  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
-  EXPECT_GE(robust.coverage, 0.9);
-  EXPECT_LE(robust.spurious_fraction, 0.1);
-  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+  expect_robust_bounds(robust, /*position=*/false);
 }
 
 // Under a 60 deg/s camera roll the plane fit (a fixed direction) lets the
 // far parts of each line leave the 1.8 px band: the lines break into pieces
 // that come and go. The motion model's rotation term keeps them whole.
 TEST_F(PresetQuality, FastTurnKeepsEachLineWholeWithTheRobustPreset) {
-  const Quality paper = run("fast-turn", 7, 4.0, "paper");
-  const Quality robust = run("fast-turn", 7, 4.0, "robust");
+  const auto [paper, robust] = run_presets("fast-turn", 7, 4.0);
   EXPECT_EQ(robust.true_lines, 3u);
   EXPECT_GT(paper.ids_per_true_line, 4.0) << paper.json({});
   EXPECT_GT(paper.spurious_fraction, 0.3);
   EXPECT_GT(paper.angle_rmse_deg, 1.5);
-  EXPECT_LE(robust.ids_per_true_line, 1.5) << robust.json({});
-  EXPECT_GE(robust.coverage, 0.9);
-  EXPECT_LE(robust.spurious_fraction, 0.1);
-  EXPECT_LE(robust.position_rmse_px, 1.0);
-  EXPECT_LE(robust.angle_rmse_deg, 1.0);
+  expect_robust_bounds(robust);
 }
 
 // Texture that lines up by chance (a chain of blobs) no longer becomes a
@@ -176,8 +181,7 @@ TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWhenCrossingsAreBridged) {
 }
 
 TEST_F(PresetQuality, PowerlineFlightIsUnchangedByTheRobustPreset) {
-  const Quality paper = run("powerline-flight", 7, 8.0, "paper");
-  const Quality robust = run("powerline-flight", 7, 8.0, "robust");
+  const auto [paper, robust] = run_presets("powerline-flight", 7, 8.0);
   EXPECT_TRUE(Bounds::good(robust)) << robust.json({});
   EXPECT_LE(robust.ids_per_true_line, paper.ids_per_true_line);
   EXPECT_GE(robust.coverage, paper.coverage - 0.005);
