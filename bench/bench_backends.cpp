@@ -19,7 +19,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <thread>
@@ -27,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_report.hpp"
 #include "bench_support.hpp"
 #include "core/batching.hpp"
 #ifdef PLTRACK_HAVE_OPENCL
@@ -155,38 +155,8 @@ void run_track(benchmark::State& state, Context& ctx, const Input& in, const Var
   }
 }
 
-// Forwards to the console and keeps the medians for the final table.
-class TableReporter : public benchmark::ConsoleReporter {
- public:
-  TableReporter() : ConsoleReporter(OO_Tabular) {}  // no colour codes: the output goes to logs
-  struct Row {
-    double items_per_s = 0;
-    std::map<std::string, double> counters;
-  };
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      Row row;
-      for (const auto& [k, c] : r.counters) row.counters[k] = c.value;
-      row.items_per_s = row.counters["items_per_second"];
-      medians[r.run_name.function_name] = row;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, Row> medians;
-};
-
 std::string bench_name(const std::string& input, const std::string& variant, std::size_t batch) {
   return "track/" + input + "/" + variant + "/batch:" + std::to_string(batch);
-}
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown CPU";
 }
 
 }  // namespace
@@ -286,10 +256,10 @@ int main(int argc, char** argv) {
       }
     }
   }
-  TableReporter reporter;
+  bench::TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\nMedians of 5 runs; machine: %s, %u hardware threads; OpenCL device: %s\n", cpu_model().c_str(),
+  std::printf("\nMedians of 5 runs; machine: %s, %u hardware threads; OpenCL device: %s\n", bench::cpu_model().c_str(),
               std::thread::hardware_concurrency(), ctx.device.c_str());
   std::printf("opencl (its defaults) time split per run, ms: filter / match (delta) / transfer = device time; commit "
               "(host matching included), wait = host time\n\n");

@@ -13,11 +13,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "bench_report.hpp"
 #include "io/reader.hpp"
 #include "pipeline/track_run.hpp"
 
@@ -60,31 +59,8 @@ void run(benchmark::State& state, const Input& in, const std::string& backend, i
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * in.events));
 }
 
-class TableReporter : public benchmark::ConsoleReporter {
- public:
-  TableReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      const auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) medians[r.run_name.function_name] = it->second.value;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> medians;
-};
-
 std::string name_of(const Input& in, const std::string& backend, int threads) {
   return "track/" + in.name + "/" + backend + (threads > 0 ? "/threads:" + std::to_string(threads) : "");
-}
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown CPU";
 }
 
 }  // namespace
@@ -124,17 +100,17 @@ int main(int argc, char** argv) {
     add("reference", 0);
     for (const int t : thread_counts) add("tbb", t);
   }
-  TableReporter reporter;
+  bench::TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\nMedians of 3 whole runs; machine: %s, %d hardware threads\n\n", cpu_model().c_str(), hw);
+  std::printf("\nMedians of 3 whole runs; machine: %s, %d hardware threads\n\n", bench::cpu_model().c_str(), hw);
   std::printf("| input | sensor | events | scene s | sensor rate ev/s | backend | threads | ev/s | vs reference | real-time factor |\n");
   std::printf("|---|---|---:|---:|---:|---|---:|---:|---:|---:|\n");
   for (const Input& in : inputs) {
     const double rate = in.scene_s > 0 ? static_cast<double>(in.events) / in.scene_s : 0;
-    const double ref = reporter.medians[name_of(in, "reference", 0)];
+    const double ref = reporter.medians[name_of(in, "reference", 0)].items_per_s;
     auto row = [&](const std::string& backend, int threads) {
-      const double v = reporter.medians[name_of(in, backend, threads)];
+      const double v = reporter.medians[name_of(in, backend, threads)].items_per_s;
       std::printf("| %s | %dx%d | %llu | %.2f | %.0f | %s | %s | %.0f | %.2f | %.2f |\n", in.name.c_str(), in.sensor.width,
                   in.sensor.height, static_cast<unsigned long long>(in.events), in.scene_s, rate, backend.c_str(),
                   threads > 0 ? std::to_string(threads).c_str() : "1", v, ref > 0 ? v / ref : 0, rate > 0 ? v / rate : 0);
