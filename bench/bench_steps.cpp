@@ -51,7 +51,9 @@ const bench::Recording& flight() {
         so.scenario = "powerline-flight";
         so.seed = 1;
         so.duration_s = 6.0;
-        so.events_path = path + ".part";
+        // Written under a temporary name first (another benchmark process may
+        // read `path`); the name keeps the .bin ending that picks the format.
+        so.events_path = path + ".part.bin";
         sim::simulate_files(so);
         std::filesystem::rename(so.events_path, path);
       }
