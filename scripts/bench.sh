@@ -73,12 +73,16 @@ one_run() {
   python3 - "$work/rss.txt" "$@" <<'PY'
 import resource, subprocess, sys, time
 rss_file, binary, backend, events = sys.argv[1:5]
+# Only this run's CPU time: the interpreter's own start-up can leave waited-for
+# children in RUSAGE_CHILDREN (about 60 ms here, half an AprilTag run).
+before = resource.getrusage(resource.RUSAGE_CHILDREN)
 start = time.monotonic()
 subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss_file, binary, "track", events, "--backend", backend, "--quiet"],
                stdout=subprocess.DEVNULL, check=True)
 wall = time.monotonic() - start
 r = resource.getrusage(resource.RUSAGE_CHILDREN)
-print(f"{wall:.3f} {r.ru_utime + r.ru_stime:.3f} {open(rss_file).read().split()[-1]}")
+cpu = (r.ru_utime - before.ru_utime) + (r.ru_stime - before.ru_stime)
+print(f"{wall:.3f} {cpu:.3f} {open(rss_file).read().split()[-1]}")
 PY
 }
 events_of() { "$pl" track "$1" --quiet --summary "$work/s.json" >/dev/null && grep -o '"events": [0-9]*' "$work/s.json" | head -1 | grep -o '[0-9]*$'; }
