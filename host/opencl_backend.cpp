@@ -150,14 +150,7 @@ void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t
 
 // The reference's own match step: MatchIndex gives match_event's verdicts.
 void OpenClBackend::match_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
-  for (std::size_t i = begin; i < end; ++i) {
-    const Event e = ev[i];
-    if (batch_.pass_host[i] == 0) {
-      core.commit_rejected(e);
-      continue;
-    }
-    core.commit_filtered(e, index_.match(core, e, index_matches_));
-  }
+  index_.commit(ev, begin, end, batch_.pass_host.data() + begin, core, index_matches_);
 }
 
 void OpenClBackend::match_with_kernel(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {

@@ -292,4 +292,16 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
   return v;
 }
 
+void MatchIndex::commit(const EventBatch& events, std::size_t begin, std::size_t end, const std::uint8_t* pass,
+                        TrackerCore& core, std::vector<int>& matches) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const Event e = events[i];
+    if (!pass[i - begin]) {
+      core.commit_rejected(e);
+      continue;
+    }
+    core.commit_filtered(e, match(core, e, matches));
+  }
+}
+
 }  // namespace pltrack

@@ -24,6 +24,13 @@ class MatchIndex {
   // Equal to match_event(core, e, matches) for every event and state.
   MatchVerdict match(const TrackerCore& core, const Event& e, std::vector<int>& matches);
 
+  // The commit of events[begin, end) in stream order, with their filter
+  // verdicts in pass[0, end - begin): rejected events as such, the others
+  // with match()'s verdict. The reference backend's commit loop, and the
+  // opencl backend's for the microbatches it matches on the host.
+  void commit(const EventBatch& events, std::size_t begin, std::size_t end, const std::uint8_t* pass, TrackerCore& core,
+              std::vector<int>& matches);
+
   // Queries answered from the grid (not by the full scan): for tests and benchmarks.
   std::uint64_t indexed_queries() const { return indexed_queries_; }
 

@@ -32,14 +32,7 @@ void ReferenceBackend::process(const EventBatch& events, std::size_t begin, std:
   // and leaves the branchy commit loop below to the branch predictor.
   passed_.resize(end - begin);
   for (std::size_t i = begin; i < end; ++i) passed_[i - begin] = filter_.process(events[i]);
-  for (std::size_t i = begin; i < end; ++i) {
-    const Event e = events[i];
-    if (!passed_[i - begin]) {
-      core.commit_rejected(e);
-      continue;
-    }
-    core.commit_filtered(e, index_.match(core, e, cluster_matches_));
-  }
+  index_.commit(events, begin, end, passed_.data(), core, cluster_matches_);
 }
 
 }  // namespace pltrack
