@@ -4,6 +4,8 @@
 // with them, so this arithmetic is the definition of a match.
 #pragma once
 
+#include <cmath>
+
 #include "core/events.hpp"
 #include "tracker/geometry.hpp"
 
@@ -45,7 +47,10 @@ inline LineDistances line_distances(const LineGeom& g, double ex, double ey, Mic
   const double rx = ex - m.x;
   const double ry = ey - m.y;
   const double along_normal = g.ux * rx + g.uy * ry;
-  return {along_normal < 0 ? -along_normal : along_normal, rx * rx + ry * ry};
+  // fabs, not a branch on the sign: an event lies on either side of its
+  // line at random, and the mispredicted branch cost more than the test.
+  // (The two differ only in the sign of -0 and NaN, which no comparison sees.)
+  return {std::fabs(along_normal), rx * rx + ry * ry};
 }
 
 // §4: a < line_add_distance and b < length / 2 + reach (compared squared).
@@ -70,7 +75,7 @@ inline bool cluster_matches(const ClusterGeom& g, double ex, double ey, double m
   const double rx = ex - g.cx;
   const double ry = ey - g.cy;
   const double along_normal = g.kx * rx + g.ky * ry;
-  return (along_normal < 0 ? -along_normal : along_normal) < max_distance &&
+  return std::fabs(along_normal) < max_distance &&
          rx * rx + ry * ry < g.max_center_distance * g.max_center_distance;
 }
 
