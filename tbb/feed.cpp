@@ -1,29 +1,120 @@
 #include "tbb/feed.hpp"
 
-#include "tbb/handoff.hpp"
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
 
-#include <oneapi/tbb/parallel_pipeline.h>
-
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <vector>
+
+#include "tbb/handoff.hpp"
 
 namespace pltrack {
 namespace {
 
-// One batch in flight through the stages.
+// One batch in flight: decoded and filtered ahead, or being tracked.
 struct Slot {
   EventBatch events;
   std::vector<std::uint8_t> pass;
+  bool last = false;           // the reader had nothing more (events empty)
+  std::exception_ptr error;    // the reader's or the filter's, at this batch
 };
 
-// Decoding, filtering, tracking: one batch each, the next one queued.
+// Batches decoded and filtered ahead of the tracker, plus the one it tracks.
 constexpr std::size_t kSlots = 4;
 
-// A stage hands its batch and its own state to the next stage, or to its
-// next run, which may be on another thread: for TSan both are hand-overs
-// (also when the stage throws: the pipeline then hands the exception on).
-struct Stage {
-  handoff::JoinAtExit joined;  // destroyed last: end_task, then joined
-  handoff::TaskScope task;
+// The producer side: decoding and filtering, batch after batch, in a ring of
+// slots. Whoever holds `producing` (a task on a worker, or the tracking
+// thread itself when no worker has come) fills the next free slot; it never
+// waits for a slot, so a worker that finds none free goes back to the arena,
+// where it can match chunks or run the checks' per-line work for the tracker.
+class Ahead {
+ public:
+  Ahead(io::EventReader& reader, TbbBackend& backend, std::size_t read_size)
+      : reader_(reader), backend_(backend), read_size_(read_size), slots_(kSlots) {}
+
+  // Produces up to `limit` batches while a slot is free; false if another
+  // thread is producing.
+  bool produce(std::size_t limit = kSlots) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (producing_) return false;
+      producing_ = true;
+    }
+    for (std::size_t made = 0;; ++made) {
+      Slot* s = nullptr;
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        if (made == limit || done_ || stop_ || produced_ >= released_ + kSlots) {
+          producing_ = false;
+          ready_.notify_all();
+          return true;
+        }
+        s = &slots_[produced_ % kSlots];
+      }
+      // Outside the lock: the slot is this thread's until it is published.
+      s->error = nullptr;
+      s->last = false;
+      try {
+        s->last = !reader_.next_batch(s->events, read_size_);
+        if (!s->last) backend_.filter_ahead(s->events, s->pass);
+      } catch (...) {
+        s->error = std::current_exception();
+      }
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        ++produced_;
+        if (s->last || s->error) done_ = true;  // nothing is read after the end or an error
+      }
+      ready_.notify_all();
+    }
+  }
+
+  // The next batch in stream order, once decoded and filtered. If nobody is
+  // producing (the producer task has not started yet, or it stopped at a
+  // full ring), this thread decodes and filters that one batch itself and
+  // starts a producer for the rest; else it waits for the producer.
+  Slot& next(const std::function<void()>& start_producer) {
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        if (produced_ > released_) return slots_[released_ % kSlots];
+        if (producing_) {
+          ready_.wait(lock, [&] { return produced_ > released_ || !producing_; });
+          continue;
+        }
+      }
+      produce(1);
+      start_producer();
+    }
+  }
+
+  // The batch next() returned is done with: its slot is free again. Returns
+  // whether a producer should be started (none is running, and there is
+  // more to read).
+  bool release() {
+    std::lock_guard<std::mutex> lock(m_);
+    ++released_;
+    return !producing_ && !done_ && !stop_;
+  }
+
+  void stop() {
+    std::lock_guard<std::mutex> lock(m_);
+    stop_ = true;
+  }
+
+ private:
+  io::EventReader& reader_;
+  TbbBackend& backend_;
+  const std::size_t read_size_;
+  std::vector<Slot> slots_;
+  std::mutex m_;
+  std::condition_variable ready_;
+  bool producing_ = false, done_ = false, stop_ = false;
+  std::size_t produced_ = 0;  // batches published; slot produced_ % kSlots is filled next
+  std::size_t released_ = 0;  // batches done with; slot released_ % kSlots is tracked next
 };
 
 }  // namespace
@@ -31,40 +122,64 @@ struct Stage {
 void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size,
                     const std::function<void(const EventBatch&)>& before_push,
                     const std::function<void()>& after_push) {
-  // At most kSlots batches are alive at once, so slot k % kSlots is free
-  // again by the time batch k is read.
-  std::vector<Slot> slots(kSlots);
-  std::size_t next = 0;
-  using oneapi::tbb::filter_mode;
-  using oneapi::tbb::flow_control;
-  using oneapi::tbb::make_filter;
-  const auto read = [&](flow_control& fc) -> Slot* {
-    const Stage stage;
-    Slot& s = slots[next++ % kSlots];
-    const bool more = reader.next_batch(s.events, read_size);
-    if (!more) fc.stop();
-    return more ? &s : nullptr;
-  };
-  const auto filter = [&](Slot* s) {
-    const Stage stage;
-    backend.filter_ahead(s->events, s->pass);
-    return s;
-  };
-  const auto track = [&](Slot* s) {
-    const Stage stage;
-    if (!s->events.empty()) {  // push() would not take the verdicts of an empty batch
-      if (before_push) before_push(s->events);
-      backend.use_verdicts(&s->pass);
-      tracker.push(s->events);
+  // The tracking stays on the calling thread, so the tracker's state (lines,
+  // their events and sums, the match grid) stays in that core's caches: a
+  // oneTBB pipeline ran its serial tracking stage on whichever thread came,
+  // and the state moving between cores cost 30 % more CPU than the
+  // reference on a sparse flight. Decoding and filtering run ahead on a
+  // worker, as before.
+  Ahead ahead(reader, backend, read_size);
+  const auto track = [&](Slot& s) {
+    if (s.error) std::rethrow_exception(s.error);
+    if (s.last) return false;
+    if (!s.events.empty()) {  // push() would not take the verdicts of an empty batch
+      if (before_push) before_push(s.events);
+      backend.use_verdicts(&s.pass);
+      tracker.push(s.events);
       if (after_push) after_push();
     }
+    return true;
   };
-  const auto stages = make_filter<void, Slot*>(filter_mode::serial_in_order, read) &
-                      make_filter<Slot*, Slot*>(filter_mode::serial_in_order, filter) &
-                      make_filter<Slot*, void>(filter_mode::serial_in_order, track);
-  const auto run = [&] { oneapi::tbb::parallel_pipeline(kSlots, stages); };
-  handoff::publish();  // after the stages are built: their threads read them
-  const handoff::JoinAtExit joined;  // also when a stage's exception comes back
+  if (backend.threads() < 2) {  // nobody to run ahead: one batch at a time, in order
+    const std::function<void()> none = [] {};
+    for (;;) {
+      Slot& s = ahead.next(none);
+      const bool more = track(s);
+      ahead.release();
+      if (!more) return;
+    }
+  }
+  const auto run = [&] {
+    handoff::begin_task();
+    oneapi::tbb::task_group producers;
+    const std::function<void()> start = [&] {
+      handoff::publish();
+      producers.run([&] {
+        const handoff::TaskScope task;
+        ahead.produce();
+      });
+    };
+    try {
+      start();
+      for (;;) {
+        Slot& s = ahead.next(start);
+        const bool more = track(s);
+        if (!more) break;
+        if (ahead.release()) start();
+      }
+    } catch (...) {
+      ahead.stop();
+      producers.wait();
+      handoff::joined();
+      handoff::end_task();
+      throw;
+    }
+    producers.wait();
+    handoff::joined();
+    handoff::end_task();
+  };
+  handoff::publish();
+  const handoff::JoinAtExit joined;  // also when the tracking's exception comes back
   backend.arena().execute(run);
 }
 
