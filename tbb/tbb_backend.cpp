@@ -212,12 +212,21 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
 void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core) {
   const std::vector<std::uint8_t>& pass = *pass_;
   std::size_t ready = by_worker ? c.ready.load(std::memory_order_acquire) : 0;
+  // The passed events listed without a branch on the verdict (it follows no
+  // pattern a predictor learns), the rejected ones between them committed
+  // as runs: as MatchIndex::commit does.
+  passed_.resize(c.end - c.begin);
+  std::size_t count = 0;
   for (std::size_t i = c.begin; i < c.end; ++i) {
+    passed_[count] = i;
+    count += pass[i] != 0;
+  }
+  std::size_t next = c.begin;  // the first event not committed yet
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t i = passed_[j];
+    core.commit_rejected_run(i - next);
+    next = i + 1;
     const Event e = ev[i];
-    if (!pass[i]) {
-      core.commit_rejected(e);
-      continue;
-    }
     const std::size_t k = i - c.begin;
     if (by_worker && k >= ready) ready = c.ready.load(std::memory_order_acquire);
     SnapVerdict own;
@@ -240,6 +249,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
     }
     core.commit_filtered(e, complete(core, e, *sv));
   }
+  core.commit_rejected_run(c.end - next);
 }
 
 void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {

@@ -33,12 +33,17 @@ BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, s
 
 BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty, std::vector<std::int64_t>& scratch) {
   if (bins.empty()) return BinRun{};
-  const std::size_t n = bins.size();
   std::int64_t lo = bins[0], hi = lo;
   for (const std::int64_t b : bins) {
     lo = std::min(lo, b);
     hi = std::max(hi, b);
   }
+  return longest_run_of_bins(bins, lo, hi, max_empty, scratch);
+}
+
+BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, std::int64_t lo, std::int64_t hi, int max_empty,
+                           std::vector<std::int64_t>& scratch) {
+  const std::size_t n = bins.size();
   // Projections of a line's events span at most the sensor diagonal, so the
   // bins nearly always fit a small bitmap: marking and scanning it costs
   // O(n + range) where sorting cost O(n log n) (the check's main cost).

@@ -24,6 +24,9 @@ BinRun longest_run(const std::vector<double>& s, double bin_px, int max_empty, s
 
 // The same over bins already computed (any order, repeats allowed).
 BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty, std::vector<std::int64_t>& scratch);
+// The same when the smallest and largest of the bins are known (bins not empty).
+BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, std::int64_t lo, std::int64_t hi, int max_empty,
+                           std::vector<std::int64_t>& scratch);
 
 }  // namespace pltrack
 
@@ -34,7 +37,9 @@ BinRun longest_run_of_bins(const std::vector<std::int64_t>& bins, int max_empty,
 // 2^53 every double is an integer, so the conversion back is exact).
 inline std::int64_t pltrack::floor_to_int(double q) {
   const auto i = static_cast<std::int64_t>(q);
-  return q < static_cast<double>(i) ? i - 1 : i;
+  // Subtracting the comparison, not a branch on it: a line's events lie on
+  // both sides of its midpoint at random, and the branch mispredicted.
+  return i - static_cast<std::int64_t>(q < static_cast<double>(i));
 }
 
 inline std::int64_t pltrack::bin_of(double s, double bin_px) { return floor_to_int(s / bin_px); }

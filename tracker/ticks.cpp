@@ -3,6 +3,7 @@
 // check tick. Only here do existing objects change their geometry.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "tracker/line_merge.hpp"
@@ -141,21 +142,38 @@ void TrackerCore::check_clusters(Micros now) {
 // bins (s.bins), and returns the longest run of bins.
 BinRun TrackerCore::connected_run(const Line& l, Micros now, int max_empty, LineScratch& s, bool bridge) const {
   const Point2 m = line_midpoint(l.geom, now);
-  s.bins.resize(l.events.size());
+  const std::size_t n = l.events.size();
+  s.bins.resize(n);
+  s.along.resize(n);
   std::int64_t* out = s.bins.data();
+  double* along = s.along.data();
   const double bin = params_.bin_px, dx = l.fit.dx, dy = l.fit.dy;
+  // The smallest and largest bin on the way (longest_run_of_bins needs them).
+  std::int64_t lo = std::numeric_limits<std::int64_t>::max(), hi = std::numeric_limits<std::int64_t>::min();
+  const auto put = [&](double p, std::int64_t b) {
+    *along++ = p;
+    *out++ = b;
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  };
   int exponent = 0;
   if (std::frexp(bin, &exponent) == 0.5) {
     // A power of two (the default 2 px): s / bin == s * (1 / bin) exactly
     // (1 / bin is exact, and both round the same real number once), and the
     // multiplication saves the division per event of every check.
     const double inv = 1.0 / bin;
-    for (const PointEvent& e : l.events) *out++ = floor_to_int((dx * (e.x - m.x) + dy * (e.y - m.y)) * inv);
+    for (const PointEvent& e : l.events) {
+      const double p = dx * (e.x - m.x) + dy * (e.y - m.y);
+      put(p, floor_to_int(p * inv));
+    }
   } else {
-    for (const PointEvent& e : l.events) *out++ = bin_of(dx * (e.x - m.x) + dy * (e.y - m.y), bin);
+    for (const PointEvent& e : l.events) {
+      const double p = dx * (e.x - m.x) + dy * (e.y - m.y);
+      put(p, bin_of(p, bin));
+    }
   }
-  s.own_bins = s.bins.size();
-  if (!bridge) return longest_run_of_bins(s.bins, max_empty, s.runs);
+  s.own_bins = n;
+  if (!bridge) return n == 0 ? BinRun{} : longest_run_of_bins(s.bins, lo, hi, max_empty, s.runs);
   return bridged_run(l, m, now, max_empty, s);
 }
 
@@ -220,19 +238,33 @@ bool TrackerCore::run_occupied(const BinRun& run, LineScratch& s) const {
 }
 
 // Keeps only the events inside `run`, reading the bins of the
-// connected_run call that found it (so the events are projected once).
-void TrackerCore::keep_run(Line& l, const BinRun& run, const LineScratch& s) {
-  if (run.bins() <= 0) return;
-  const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
-    const std::int64_t b = s.bins[i];
-    return b >= run.first && b <= run.last;
-  });
-  if (removed > 0) l.dirty = true;
+// connected_run call that found it (so the events are projected once), and
+// notes the extent of the events kept from the same projections: the merge
+// step's measure_extent, with the same comparisons in the same order.
+void TrackerCore::keep_run(Line& l, const BinRun& run, const LineScratch& s, KnownExtent& extent) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  const auto extend = [&](double p) {
+    if (p < lo) lo = p;
+    if (p > hi) hi = p;
+  };
+  if (run.bins() <= 0) {  // keeps every event
+    for (std::size_t i = 0; i < l.events.size(); ++i) extend(s.along[i]);
+  } else {
+    const std::size_t removed = l.events.keep_if([&](std::size_t i, const PointEvent&) {
+      const std::int64_t b = s.bins[i];
+      const bool keep = b >= run.first && b <= run.last;
+      if (keep) extend(s.along[i]);
+      return keep;
+    });
+    if (removed > 0) l.dirty = true;
+  }
+  extent = {true, lo, hi};
 }
 
 // One line's part of the check: its cleanup, connected length or trimming
 // and the removal rules, reading and writing only this line.
-TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch& s) const {
+TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch& s, KnownExtent& extent) const {
+  extent = KnownExtent{};
   if (l.fit.degenerate) return LineCheck::RemoveDegenerate;  // degenerate lines go first, nothing else is asked of them
   if (l.state != LineState::Hibernated) {
     if (l.events.drop_before(now - params_.line_cleanup_age_us) > 0) l.dirty = true;
@@ -242,7 +274,7 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
   if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
     const BinRun run = connected_run(l, now, params_.init_max_empty_bins, s);
     if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && run_occupied(run, s)) {
-      keep_run(l, run, s);
+      keep_run(l, run, s, extent);
       l.state = LineState::Active;
       became_active = true;
     } else {
@@ -250,7 +282,7 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
     }
   }
   if (!remove && l.state == LineState::Active && !became_active) {
-    keep_run(l, connected_run(l, now, trim_max_empty_, s, params_.bridge_crossings), s);
+    keep_run(l, connected_run(l, now, trim_max_empty_, s, params_.bridge_crossings), s, extent);
     remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
   }
   if (!remove && l.state == LineState::Hibernated) {
@@ -267,12 +299,17 @@ void TrackerCore::check_lines(Micros now) {
   // Each line's part on its own (through the loop: in parallel), then, in
   // index order, what reaches beyond one line.
   std::vector<LineCheck> verdicts(lines_.size(), LineCheck::Keep);
-  each_line(events_of(lines_), [&](LineScratch& s, std::size_t i) { verdicts[i] = check_line(lines_[i], now, s); });
+  extents_.assign(lines_.size(), KnownExtent{});
+  each_line(events_of(lines_),
+            [&](LineScratch& s, std::size_t i) { verdicts[i] = check_line(lines_[i], now, s, extents_[i]); });
   std::vector<bool> removed(lines_.size(), false);
+  std::size_t w = 0;
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     removed[i] = verdicts[i] != LineCheck::Keep;
     if (verdicts[i] == LineCheck::Remove && params_.id_handover && lines_[i].id >= 0) remember_lost(lines_[i], now);
+    if (!removed[i]) extents_[w++] = extents_[i];  // the extents follow their lines
   }
+  extents_.resize(w);
   remove_lines(removed);
 }
 
@@ -283,11 +320,24 @@ void TrackerCore::merge_lines(Micros now) {
   // that did not merge never merges later in the step, so one ordered pass
   // over the pairs equals "apply the first merging pair, search again from
   // the start".
+  // The extents check_lines just found (lines unchanged since: no refit in
+  // between) are taken as they are; only the other lines are projected.
   std::vector<LineShape> shapes(lines_.size());
-  each_line(events_of(lines_), [&](LineScratch&, std::size_t i) {
+  const bool have_extents = extents_.size() == lines_.size();
+  std::uint64_t work = 0;
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (!have_extents || !extents_[i].known) work += lines_[i].events.size();
+  }
+  each_line(work, [&](LineScratch&, std::size_t i) {
     shapes[i] = line_shape(lines_[i], now);
-    measure_extent(shapes[i], lines_[i].events);
+    if (have_extents && extents_[i].known) {
+      shapes[i].lo = extents_[i].lo;
+      shapes[i].hi = extents_[i].hi;
+    } else {
+      measure_extent(shapes[i], lines_[i].events);
+    }
   });
+  extents_.clear();
   std::vector<bool> gone(lines_.size(), false);
   bool any = false;
   for (std::size_t a = 0; a < lines_.size(); ++a) {

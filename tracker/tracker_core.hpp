@@ -84,6 +84,8 @@ class TrackerCore {
 
   // The sequential commit, one event at a time, in stream order.
   void commit_rejected(const Event& e);
+  // commit_rejected for the next n events, all rejected by the filter.
+  void commit_rejected_run(std::uint64_t n);
   void commit_filtered(const Event& e, const MatchVerdict& v);
 
   // Read access for the match step.
@@ -127,17 +129,26 @@ class TrackerCore {
     std::vector<std::int64_t> runs;
     std::vector<bool> occupied;  // run_occupied
     std::size_t own_bins = 0;    // bins[0, own_bins): the line's events; after them: bridged crossings
+    std::vector<double> along;   // the events' projections, px along the line from m(now) (connected_run)
+  };
+  // A line's extent along its direction (LineShape::lo, hi) as the check
+  // found it, for the merge step of the same check tick: the trim projects
+  // every event onto the line exactly as measure_extent does, so the merge
+  // step need not project them again.
+  struct KnownExtent {
+    bool known = false;
+    double lo = 0, hi = 0;
   };
   // Calls body(scratch, i) for every line i, through the loop when one is set
   // and `work` (about the events the calls visit) is worth the hand-over.
   void each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
   // The per-line part of check_lines: may touch only `line` and `s`.
   enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
-  LineCheck check_line(Line& line, Micros now, LineScratch& s) const;
+  LineCheck check_line(Line& line, Micros now, LineScratch& s, KnownExtent& extent) const;
   BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s, bool bridge = false) const;
   BinRun bridged_run(const Line& line, const Point2& m, Micros now, int max_empty, LineScratch& s) const;
   bool run_occupied(const BinRun& run, LineScratch& s) const;
-  static void keep_run(Line& line, const BinRun& run, const LineScratch& s);
+  static void keep_run(Line& line, const BinRun& run, const LineScratch& s, KnownExtent& extent);
 
   SensorSize sensor_;
   Params params_;
@@ -181,6 +192,7 @@ class TrackerCore {
   // Scratch, reused so that the per-event and per-tick paths do not allocate.
   std::vector<ChainCell> chain_;
   std::vector<LineScratch> line_scratch_ = std::vector<LineScratch>(1);  // one per loop slot
+  std::vector<KnownExtent> extents_;  // by line, from check_lines to merge_lines
 };
 
 }  // namespace pltrack
