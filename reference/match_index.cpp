@@ -123,15 +123,14 @@ void MatchIndex::cells_of(const Box& box, const Band& band, std::vector<std::uin
     };
     // first_where(f, want): the first cx of the box at which f(cx) == want,
     // for f switching once along the row (cx1 + 1 if never).
+    // (The steps select without a branch: which way each goes is random.)
     auto first_where = [&](auto&& f, bool want) {
       int a = box.cx0, b = box.cx1 + 1;
       while (a < b) {
         const int m = a + (b - a) / 2;
-        if (f(m) == want) {
-          b = m;
-        } else {
-          a = m + 1;
-        }
+        const bool left = f(m) == want;
+        b = left ? m : b;
+        a = left ? a : m + 1;
       }
       return a;
     };
@@ -266,29 +265,37 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
     for (const int i : added) test(i);
     return n;
   };
+  // The candidates' outcomes are counted without a branch on each (in a
+  // crowded cell they follow no pattern); the walk stops at two matches.
   MatchVerdict v;
   const double max_line_distance = core.params().line_add_distance_px;
   const std::size_t n_lines = in_band(lines_, line_band_);
-  for (std::size_t k = 0; k < n_lines; ++k) {
+  int count = 0, first = -1;
+  for (std::size_t k = 0; k < n_lines && count < 2; ++k) {
     const int i = candidates_[k];
-    if (!line_matches(line_geom_[static_cast<std::size_t>(i)], ex, ey, e.t, max_line_distance)) continue;
-    if (++v.line_matches == 1) v.line = i;
-    if (v.line_matches == 2) return v;
+    const bool hit = line_matches(line_geom_[static_cast<std::size_t>(i)], ex, ey, e.t, max_line_distance);
+    first = (count == 0 && hit) ? i : first;
+    count += hit;
   }
-  if (v.line_matches == 1) return v;
+  v.line_matches = count;
+  v.line = first;
+  if (count >= 1) return v;
 
-  matches.clear();
   const double max_cluster_distance = core.params().cluster_add_distance_px;
   const auto& clusters = core.clusters();
   const std::size_t n_clusters = in_band(clusters_, cluster_band_);
-  // The geometry first (compact), then liveness: both must hold.
+  // The geometry (compact) and liveness: both must hold.
+  matches.resize(n_clusters);
+  std::size_t found = 0;
   for (std::size_t k = 0; k < n_clusters; ++k) {
     const int i = candidates_[k];
     const auto u = static_cast<std::size_t>(i);
-    if (cluster_matches(cluster_geom_[u], ex, ey, max_cluster_distance) && clusters[u].alive) matches.push_back(i);
+    matches[found] = i;
+    found += cluster_matches(cluster_geom_[u], ex, ey, max_cluster_distance) & clusters[u].alive;
   }
+  matches.resize(found);
   v.clusters = matches.data();
-  v.n_clusters = static_cast<int>(matches.size());
+  v.n_clusters = static_cast<int>(found);
   return v;
 }
 

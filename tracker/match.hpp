@@ -54,10 +54,12 @@ inline LineDistances line_distances(const LineGeom& g, double ex, double ey, Mic
 }
 
 // §4: a < line_add_distance and b < length / 2 + reach (compared squared).
+// The three conditions are combined with & (all evaluated, no branch): which
+// of them fails differs from candidate to candidate in no learnable pattern.
+// The distances of a line that is not matchable are computed and ignored.
 inline bool line_matches(const LineGeom& g, double ex, double ey, Micros t, double max_distance) {
-  if (!g.matchable) return false;
   const LineDistances d = line_distances(g, ex, ey, t);
-  return d.a < max_distance && d.b2 < g.reach * g.reach;
+  return g.matchable & (d.a < max_distance) & (d.b2 < g.reach * g.reach);
 }
 
 // What the cluster-addition test reads of a cluster: its 2-D fit.
@@ -70,13 +72,13 @@ struct ClusterGeom {
 };
 
 // §5: |k . (e - c)| < cluster_add_distance and |e - c| < factor * length.
+// Without a branch, as line_matches.
 inline bool cluster_matches(const ClusterGeom& g, double ex, double ey, double max_distance) {
-  if (!g.valid) return false;
   const double rx = ex - g.cx;
   const double ry = ey - g.cy;
   const double along_normal = g.kx * rx + g.ky * ry;
-  return std::fabs(along_normal) < max_distance &&
-         rx * rx + ry * ry < g.max_center_distance * g.max_center_distance;
+  return g.valid & (std::fabs(along_normal) < max_distance) &
+         (rx * rx + ry * ry < g.max_center_distance * g.max_center_distance);
 }
 
 ClusterGeom make_cluster_geom(const LineFit2& fit, const Params& params);
