@@ -309,7 +309,10 @@ void MatchIndex::commit(const EventBatch& events, std::size_t begin, std::size_t
   constexpr std::size_t kPiece = std::size_t{1} << 16;
   passed_.resize(std::min(kPiece, end - begin));
   std::uint32_t* listed = passed_.data();
+  // Without labels, the rejected runs are summed and committed at the end.
+  const bool in_order = core.labels_wanted();
   std::size_t next = begin;  // the first event not committed yet
+  std::uint64_t rejected = 0;  // not committed yet (without labels)
   for (std::size_t from = begin; from < end; from += kPiece) {
     const std::size_t n = std::min(kPiece, end - from);
     std::size_t count = 0;
@@ -319,13 +322,17 @@ void MatchIndex::commit(const EventBatch& events, std::size_t begin, std::size_t
     }
     for (std::size_t j = 0; j < count; ++j) {
       const std::size_t i = from + listed[j];
-      core.commit_rejected_run(i - next);
+      if (in_order) {
+        core.commit_rejected_run(i - next);
+      } else {
+        rejected += i - next;
+      }
       const Event e = events[i];
       core.commit_filtered(e, match(core, e, matches));
       next = i + 1;
     }
   }
-  core.commit_rejected_run(end - next);
+  core.commit_rejected_run(rejected + (end - next));
 }
 
 }  // namespace pltrack

@@ -221,10 +221,17 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
     passed_[count] = i;
     count += pass[i] != 0;
   }
+  // Without labels, the rejected runs are summed and committed at the end.
+  const bool in_order = core.labels_wanted();
   std::size_t next = c.begin;  // the first event not committed yet
+  std::uint64_t rejected = 0;  // not committed yet (without labels)
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t i = passed_[j];
-    core.commit_rejected_run(i - next);
+    if (in_order) {
+      core.commit_rejected_run(i - next);
+    } else {
+      rejected += i - next;
+    }
     next = i + 1;
     const Event e = ev[i];
     const std::size_t k = i - c.begin;
@@ -249,7 +256,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
     }
     core.commit_filtered(e, complete(core, e, *sv));
   }
-  core.commit_rejected_run(c.end - next);
+  core.commit_rejected_run(rejected + (c.end - next));
 }
 
 void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {

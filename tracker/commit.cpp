@@ -49,6 +49,7 @@ void TrackerCore::label(Label l, std::int64_t object) {
 void TrackerCore::commit_rejected(const Event&) { label(Label::Filtered, -1); }
 
 void TrackerCore::commit_rejected_run(std::uint64_t n) {
+  if (n == 0) return;
   if (label_observer_) {
     for (std::uint64_t i = 0; i < n; ++i) label(Label::Filtered, -1);
     return;

@@ -86,6 +86,10 @@ class TrackerCore {
   void commit_rejected(const Event& e);
   // commit_rejected for the next n events, all rejected by the filter.
   void commit_rejected_run(std::uint64_t n);
+  // Whether labels go anywhere. If not, the order of commit_rejected calls
+  // among the others does not matter (only their number), and a commit loop
+  // may sum its rejected runs and commit them once.
+  bool labels_wanted() const { return label_observer_ != nullptr; }
   void commit_filtered(const Event& e, const MatchVerdict& v);
 
   // Read access for the match step.
