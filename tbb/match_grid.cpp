@@ -131,25 +131,44 @@ void MatchGrid::for_matching_clusters(const Event& e, Sink&& sink) const {
   }
 }
 
-SnapVerdict MatchGrid::match(const Event& e) const {
-  SnapVerdict v;
+void MatchGrid::match(const Event& e, SnapVerdict& v) const {
+  v.line = -1;
+  v.line_matches = 0;
+  v.n_clusters = 0;
   const double ex = e.x, ey = e.y;
   const std::size_t cell = cell_of(e);
-  for (std::uint32_t k = line_cells_.begin[cell]; k < line_cells_.begin[cell + 1]; ++k) {
-    const int j = line_cells_.items[k];
-    const Band& b = bands_[static_cast<std::size_t>(j)];
-    const double s = b.ux * ex + b.uy * ey;
-    if (!(s >= b.lo && s <= b.hi)) continue;
-    if (!line_matches(lines_[static_cast<std::size_t>(j)], ex, ey, e.t, line_distance_)) continue;
-    if (++v.line_matches == 1) v.line = j;
-    if (v.line_matches == 2) return v;
+  // As MatchIndex::match: the band pre-test over a group of the cell's lines
+  // without a branch per line (crowded cells hold dozens, and the outcomes
+  // follow no pattern), then the rule function on those that pass, counted
+  // without a branch either; the walk stops at two matches.
+  constexpr std::uint32_t kGroup = 32;
+  std::int32_t passed[kGroup];
+  const std::uint32_t begin = line_cells_.begin[cell], end = line_cells_.begin[cell + 1];
+  int count = 0, first = -1;
+  for (std::uint32_t from = begin; from < end && count < 2; from += kGroup) {
+    const std::uint32_t to = std::min(end, from + kGroup);
+    int n = 0;
+    for (std::uint32_t k = from; k < to; ++k) {
+      const std::int32_t j = line_cells_.items[k];
+      const Band& b = bands_[static_cast<std::size_t>(j)];
+      const double s = b.ux * ex + b.uy * ey;
+      passed[n] = j;
+      n += (s >= b.lo) & (s <= b.hi);  // false for NaN, as the test it stands for
+    }
+    for (int q = 0; q < n && count < 2; ++q) {
+      const std::int32_t j = passed[q];
+      const bool hit = line_matches(lines_[static_cast<std::size_t>(j)], ex, ey, e.t, line_distance_);
+      first = (count == 0 && hit) ? j : first;
+      count += hit;
+    }
   }
-  if (v.line_matches == 1) return v;
+  v.line_matches = static_cast<std::int16_t>(count);
+  v.line = first;
+  if (count >= 1) return;
   for_matching_clusters(e, [&](int j) {
     if (v.n_clusters < SnapVerdict::kInline) v.clusters[v.n_clusters] = j;
     if (v.n_clusters <= SnapVerdict::kInline) ++v.n_clusters;  // kInline + 1: "more", see matching_clusters
   });
-  return v;
 }
 
 void MatchGrid::line_cells(const LineGeom& g, std::vector<std::uint32_t>& out) const {

@@ -42,7 +42,15 @@ class MatchGrid {
 
   // Lines in index order (count saturated at 2, the first index); when none
   // matches, the matching clusters (alive at build time) in ascending order.
-  SnapVerdict match(const Event& e) const;
+  SnapVerdict match(const Event& e) const {
+    SnapVerdict v;
+    match(e, v);
+    return v;
+  }
+  // The same, written into v in place: a verdict returned by value and
+  // copied as a whole (16-byte moves over fields just written one by one)
+  // stalled the committer on store forwarding.
+  void match(const Event& e, SnapVerdict& v) const;
   // Every matching cluster, ascending, into `out`: for verdicts with more
   // than kInline of them.
   void matching_clusters(const Event& e, std::vector<int>& out) const;

@@ -136,7 +136,7 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
 void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
   const std::vector<std::uint8_t>& pass = *pass_;
   for (std::size_t i = c.begin; i < c.end; ++i) {
-    if (pass[i]) c.verdicts[i - c.begin] = grid_.match(ev[i]);
+    if (pass[i]) grid_.match(ev[i], c.verdicts[i - c.begin]);
     const std::size_t done = i + 1 - c.begin;
     if (done % kPublishEvery == 0 || i + 1 == c.end) {
       c.ready.store(done, std::memory_order_release);
@@ -242,7 +242,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
       sv = &c.verdicts[k];
     } else {
       if (by_worker) c.overtaken.store(true, std::memory_order_relaxed);
-      own = grid_.match(e);
+      grid_.match(e, own);
       ++counters_.events_by_committer;
     }
     if (sv->line_matches == 1 && core.lines().size() == grid_.lines()) {
