@@ -124,6 +124,42 @@ TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
 using test::run_stream;
 
+// Without a label observer the commit sums the rejected events of a chunk
+// and commits them at once: every count must still be the reference's (the
+// runs above all record labels).
+TEST(TbbIdentity, CountsWithoutLabels) {
+  test::TempDir tmp;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const test::LoadedEvents sim =
+        test::simulate_events(tmp, "sim.bin", seed % 2 ? "dense-64" : "powerline-flight", seed % 2 ? 0.2 : 0.5, seed);
+    const EventBatch& s = sim.events;
+    const SensorSize sensor = sim.sensor;
+    const Params p;
+    const std::size_t batch = kBatchSizes[seed % 4];
+    Tracker ref(sensor, p, std::make_unique<ReferenceBackend>(sensor, p), nullptr, batch);
+    ref.push(s);
+    ref.finish();
+    const CoreCounts& want = ref.core().counts();
+    ASSERT_GT(want.by_label[static_cast<int>(Label::Filtered)], 1000u);
+    ASSERT_GT(want.by_label[static_cast<int>(Label::Line)], 1000u);
+    for (const int threads : kThreads) {
+      TbbOptions to;
+      to.threads = threads;
+      to.helper_min_events = seed % 2 ? 0 : 2048;  // with and without helpers matching chunks
+      Tracker got(sensor, p, std::make_unique<TbbBackend>(sensor, p, to), nullptr, batch);
+      got.push(s);
+      got.finish();
+      const CoreCounts& c = got.core().counts();
+      const std::string what = "seed " + std::to_string(seed) + " threads " + std::to_string(threads);
+      EXPECT_EQ(c.events, want.events) << what;
+      for (int l = 0; l < 5; ++l) EXPECT_EQ(c.by_label[l], want.by_label[l]) << what << " label " << l;
+      EXPECT_EQ(c.clusters_created, want.clusters_created) << what;
+      EXPECT_EQ(c.lines_created, want.lines_created) << what;
+      EXPECT_EQ(c.ids_given, want.ids_given) << what;
+    }
+  }
+}
+
 TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
   std::size_t tracks_seen = 0;
   for (std::uint64_t seed = 1; seed <= 32; ++seed) {

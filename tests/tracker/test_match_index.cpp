@@ -4,6 +4,7 @@
 // of the matching clusters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -214,6 +215,84 @@ TEST(MatchIndex, SameVerdictsOnRandomStates) {
   EXPECT_EQ(mismatches, 0u);
   EXPECT_GT(matched_lines, queries / 50) << "events must hit lines, or this tests little";
   EXPECT_GT(matched_clusters, queries / 200);
+}
+
+// The commit loop the reference had before MatchIndex::commit: event by
+// event, commit_rejected for each event the filter rejects.
+class PerEventBackend final : public Backend {
+ public:
+  PerEventBackend(SensorSize sensor, const Params& params) : filter_(sensor, params) {}
+  std::string name() const override { return "per-event"; }
+  void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Event e = events[i];
+      if (!filter_.process(e)) {
+        core.commit_rejected(e);
+        continue;
+      }
+      core.commit_filtered(e, match_event(core, e, clusters_));
+    }
+  }
+
+ private:
+  SaeFilter filter_;
+  std::vector<int> clusters_;
+};
+
+struct Labels final : public TrackerObserver {
+  void on_label(std::uint64_t index, Label label, std::int64_t object) override {
+    text += std::to_string(index) + ',' + label_name(label) + ',' + std::to_string(object) + '\n';
+  }
+  std::string text;
+};
+
+void expect_same_counts(const CoreCounts& a, const CoreCounts& b, const std::string& what) {
+  EXPECT_EQ(a.events, b.events) << what;
+  for (int l = 0; l < 5; ++l) EXPECT_EQ(a.by_label[l], b.by_label[l]) << what << " label " << l;
+  EXPECT_EQ(a.clusters_created, b.clusters_created) << what;
+  EXPECT_EQ(a.lines_created, b.lines_created) << what;
+  EXPECT_EQ(a.promotions_merged, b.promotions_merged) << what;
+  EXPECT_EQ(a.ids_given, b.ids_given) << what;
+  EXPECT_EQ(a.ticks, b.ticks) << what;
+}
+
+// MatchIndex::commit does not branch on the filter verdict: it lists the
+// passed events and commits the rejected ones between them as runs, or,
+// when nobody records labels, all of them at once. Labels (their indices
+// and order) and every count must be those of the event-by-event loop, with
+// and without a label observer, for microbatches of 1 event to whole streams.
+TEST(MatchIndex, CommitOfRejectedRunsEqualsTheEventByEventLoop) {
+  test::TempDir tmp;
+  sim::SimRunOptions so;
+  so.scenario = "dense-64";
+  so.seed = 2;
+  so.duration_s = 0.4;
+  so.events_path = tmp.file("events.bin");
+  sim::simulate_files(so);
+  SensorSize sensor;
+  const EventBatch events = read_all(so.events_path, sensor);
+  const Params p;
+  for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{4096}, std::size_t{1} << 20}) {
+    const std::string what = "batch " + std::to_string(batch);
+    Labels want_labels, got_labels;
+    Tracker want(sensor, p, std::make_unique<PerEventBackend>(sensor, p), &want_labels, batch);
+    Tracker got(sensor, p, std::make_unique<ReferenceBackend>(sensor, p), &got_labels, batch);
+    Tracker quiet(sensor, p, std::make_unique<ReferenceBackend>(sensor, p), nullptr, batch);
+    for (Tracker* t : {&want, &got, &quiet}) {
+      t->push(events);
+      t->finish();
+    }
+    EXPECT_GT(want.core().counts().by_label[static_cast<int>(Label::Filtered)], 1000u);
+    // (Not EXPECT_EQ on the texts: gtest's diff of two megabyte strings runs out of memory.)
+    const auto [w, g] = std::mismatch(want_labels.text.begin(), want_labels.text.end(), got_labels.text.begin(),
+                                      got_labels.text.end());
+    EXPECT_TRUE(w == want_labels.text.end() && g == got_labels.text.end())
+        << what << ": labels differ from byte " << (w - want_labels.text.begin()) << ": want \""
+        << std::string(w, std::min(w + 40, want_labels.text.end())) << "\", got \""
+        << std::string(g, std::min(g + 40, got_labels.text.end())) << "\"";
+    expect_same_counts(got.core().counts(), want.core().counts(), what + " (labels)");
+    expect_same_counts(quiet.core().counts(), want.core().counts(), what + " (no labels)");
+  }
 }
 
 }  // namespace
