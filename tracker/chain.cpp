@@ -39,17 +39,19 @@ void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::ve
   auto fresh = [&](Micros cell_t) { return e.t - cell_t <= cp.max_age_us; };
 
   // Step 1: the newest fresh cell of the 3 x 3 window (ties: lowest y, then
-  // lowest x, which is the scan order with a strict comparison).
+  // lowest x, which is the scan order with a strict comparison). Selected
+  // without a branch per cell: which cells are fresh is random.
   bool found = false;
   ChainCell best;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
       const Micros t = at(e.x + dx, e.y + dy);
-      if (fresh(t) && (!found || t > best.t)) {
-        best = {e.x + dx, e.y + dy, t};
-        found = true;
-      }
+      const bool take = fresh(t) & (!found | (t > best.t));
+      best.x = take ? e.x + dx : best.x;
+      best.y = take ? e.y + dy : best.y;
+      best.t = take ? t : best.t;
+      found |= take;
     }
   }
   if (!found) return;
@@ -69,10 +71,11 @@ void grow_chain(const Surface& u, const Event& e, const ChainParams& cp, std::ve
         const int qy = cur.y + scale * kDirY[j];
         const Micros t = at(qx, qy);
         if (!fresh(t) || in_chain(chain, qx, qy)) continue;
-        if (pick_dir < 0 || t > pick.t) {
-          pick = {qx, qy, t};
-          pick_dir = j;
-        }
+        const bool take = (pick_dir < 0) | (t > pick.t);
+        pick.x = take ? qx : pick.x;
+        pick.y = take ? qy : pick.y;
+        pick.t = take ? t : pick.t;
+        pick_dir = take ? j : pick_dir;
       }
       if (pick_dir >= 0) {
         chain.push_back(pick);
