@@ -125,9 +125,20 @@ template <class Sink>
 void MatchGrid::for_matching_clusters(const Event& e, Sink&& sink) const {
   const double ex = e.x, ey = e.y;
   const std::size_t cell = cell_of(e);
-  for (std::uint32_t k = cluster_cells_.begin[cell]; k < cluster_cells_.begin[cell + 1]; ++k) {
-    const int j = cluster_cells_.items[k];
-    if (cluster_matches(clusters_[static_cast<std::size_t>(j)], ex, ey, cluster_distance_)) sink(j);
+  // The tests of a group of the cell's clusters without a branch per
+  // cluster (their outcomes follow no pattern), then the hits in order.
+  constexpr std::uint32_t kGroup = 32;
+  std::int32_t hits[kGroup];
+  const std::uint32_t begin = cluster_cells_.begin[cell], end = cluster_cells_.begin[cell + 1];
+  for (std::uint32_t from = begin; from < end; from += kGroup) {
+    const std::uint32_t to = std::min(end, from + kGroup);
+    int n = 0;
+    for (std::uint32_t k = from; k < to; ++k) {
+      const std::int32_t j = cluster_cells_.items[k];
+      hits[n] = j;
+      n += cluster_matches(clusters_[static_cast<std::size_t>(j)], ex, ey, cluster_distance_);
+    }
+    for (int q = 0; q < n; ++q) sink(hits[q]);
   }
 }
 
