@@ -88,6 +88,15 @@ int cmd_track(Args& args) {
     if (o.backend != "opencl") throw UsageError("--opencl-filter-piece applies to --backend opencl only");
     o.backend_options.opencl_filter_piece = static_cast<std::size_t>(n);
   }
+  if (auto m = args.value("--opencl-compute-units")) {
+    try {
+      o.backend_options.opencl_compute_units = std::stoi(*m);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --opencl-compute-units \"" + *m + "\"");
+    }
+    if (o.backend_options.opencl_compute_units < 1) throw UsageError("--opencl-compute-units must be >= 1");
+    if (o.backend != "opencl") throw UsageError("--opencl-compute-units applies to --backend opencl only");
+  }
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");

@@ -30,6 +30,8 @@ constexpr Entry kOptions[] = {
      "                       device's, docs/opencl.md)\n"
      "  --opencl-filter-piece N  opencl backend: events per filter launch; the host commits a piece while\n"
      "                       the device filters the next ones (default: 8192)\n"
+     "  --opencl-compute-units N  opencl backend: run the kernels on a sub-device of N compute units\n"
+     "                       (default: the whole device)\n"
      "  --preset NAME        starting parameters: paper (the spec) or robust (docs/algorithm.md \"Presets\")\n"
      "                       (default: paper)\n"
      "  --params F.json      tracker parameters from a JSON file, on top of the preset (`pltrack params`)\n"

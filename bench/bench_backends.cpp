@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> long_paths;
   std::vector<std::size_t> batches = kBatches;
   bool before = false;
+  int compute_units = 0;  // opencl variants: a sub-device of N compute units (0: the default)
   if (const char* env = std::getenv("PLTRACK_BENCH_LONG"); env && *env) long_paths.push_back(env);
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
@@ -187,6 +188,10 @@ int main(int argc, char** argv) {
     }
     if (a == "--before") {
       before = true;
+      continue;
+    }
+    if (a == "--compute-units" && i + 1 < argc) {
+      compute_units = std::stoi(argv[++i]);
       continue;
     }
     args.push_back(argv[i]);
@@ -221,9 +226,11 @@ int main(int argc, char** argv) {
     ctx.inputs.push_back(std::move(in));
   }
   for (const std::string& be : BackendFactory::available()) {
-    ctx.variants.push_back({be, be, {}});
+    BackendOptions plain;
+    if (be == "opencl") plain.opencl_compute_units = compute_units;
+    ctx.variants.push_back({be, be, plain});
     if (be != "opencl") continue;
-    BackendOptions kernel;
+    BackendOptions kernel = plain;
     kernel.opencl_match_min = 0;
     ctx.variants.push_back({"opencl-kernel", be, kernel});
     if (before) {

@@ -129,10 +129,11 @@ inline cl::Event launch(const cl::CommandQueue& q, const KernelFn& k, std::size_
 
 template <class T>
 void write_async(const cl::CommandQueue& q, const cl::Buffer& b, const std::vector<T>& v, std::size_t from,
-                 std::size_t count, Profiler& prof) {
+                 std::size_t count, Profiler& prof, const std::vector<cl::Event>* after = nullptr) {
   if (count == 0) return;
   cl::Event ev;
-  q.enqueueWriteBuffer(b, CL_FALSE, from * sizeof(T), count * sizeof(T), v.data() + from, nullptr, &ev);
+  q.enqueueWriteBuffer(b, CL_FALSE, from * sizeof(T), count * sizeof(T), v.data() + from,
+                       after && !after->empty() ? after : nullptr, &ev);
   prof.add(Stage::Transfer, ev);
 }
 

@@ -17,8 +17,8 @@ std::uint32_t chunks(std::uint32_t n) { return (n + PL_SCAN_CHUNK - 1) / PL_SCAN
 FilterLayout default_filter_layout(const cl::Device& device) {
   FilterLayout l;
   if ((device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0) {
-    l.kernels = FilterKernels::Tiles;
-    l.tile_px = 64;
+    l.kernels = FilterKernels::Serial;
+    l.tile_px = 64;  // if Tiles are asked for
   }
   return l;
 }
@@ -39,16 +39,22 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
   keys_ = 2 * plane_;
   const cl::Program& prog = rt.program();
   const cl::Device& dev = rt.device();
-  fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+  // Only the kernels of the layout (each costs a little to create: a
+  // backend is made per tracking run).
   fill_i64_ = KernelFn(prog, "pl_fill_i64", dev);
-  histogram_ = KernelFn(prog, "pl_histogram", dev);
-  scan_reduce_ = KernelFn(prog, "pl_scan_reduce", dev);
-  scan_serial_ = KernelFn(prog, "pl_scan_serial", dev);
-  scan_apply_ = KernelFn(prog, "pl_scan_apply", dev);
-  scatter_ = KernelFn(prog, "pl_scatter", dev);
-  sort_ = KernelFn(prog, "pl_sort_segments", dev);
-  verdict_ = KernelFn(prog, "pl_filter_verdict", dev);
-  update_ = KernelFn(prog, "pl_sae_update", dev);
+  if (layout_.kernels != FilterKernels::Serial) {
+    scan_reduce_ = KernelFn(prog, "pl_scan_reduce", dev);
+    scan_serial_ = KernelFn(prog, "pl_scan_serial", dev);
+    scan_apply_ = KernelFn(prog, "pl_scan_apply", dev);
+  }
+  if (layout_.kernels == FilterKernels::Events) {
+    fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+    histogram_ = KernelFn(prog, "pl_histogram", dev);
+    scatter_ = KernelFn(prog, "pl_scatter", dev);
+    sort_ = KernelFn(prog, "pl_sort_segments", dev);
+    verdict_ = KernelFn(prog, "pl_filter_verdict", dev);
+    update_ = KernelFn(prog, "pl_sae_update", dev);
+  }
 
   sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
   Profiler setup;
@@ -58,6 +64,8 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
   if (layout_.kernels == FilterKernels::Events) {
     cnt_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
     off_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
+  } else if (layout_.kernels == FilterKernels::Serial) {
+    serial_ = KernelFn(prog, "pl_filter_serial", dev, 1);
   } else {
     const int ts = layout_.tile_px, r = params_.radius;
     tw_ = (sensor.width + ts - 1) / ts;
@@ -147,16 +155,35 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   b.pass_ready = cl::Event();
   if (n == 0) return;
   static_assert(sizeof(Micros) == sizeof(cl_long));
-  write_async(queue_, b.t.get(), events.t, 0, n, prof);
-  write_async(queue_, b.x.get(), events.x, 0, n, prof);
-  write_async(queue_, b.y.get(), events.y, 0, n, prof);
-  write_async(queue_, b.p.get(), events.p, 0, n, prof);
-  for (std::size_t begin = 0; begin < n;) {
-    const std::size_t end = std::min(n, begin + (begin == 0 ? first_piece : piece));
+  // Nothing starts before every command of the batch is enqueued: the first
+  // write waits for a user event set at the end. PoCL starts a command as
+  // soon as it is enqueued, and its worker threads then contend with the
+  // host thread for the queue's lock (on a loaded 2-core machine each
+  // contended enqueue cost tens of microseconds to milliseconds off the CPU).
+  cl::UserEvent gate(context_);
+  const std::vector<cl::Event> after{gate};
+  // The first piece's events first (its launch waits only for them), then the rest.
+  const std::size_t first = std::min(n, first_piece);
+  for (const auto& [from, count] : {std::pair{std::size_t{0}, first}, std::pair{first, n - first}}) {
+    write_async(queue_, b.t.get(), events.t, from, count, prof, from == 0 ? &after : nullptr);
+    write_async(queue_, b.x.get(), events.x, from, count, prof);
+    write_async(queue_, b.y.get(), events.y, from, count, prof);
+    write_async(queue_, b.p.get(), events.p, from, count, prof);
+    if (from == 0) {
+      if (layout_.kernels == FilterKernels::Events) filter_piece(b, 0, first, prof);
+      else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(b, 0, first, prof);
+      else filter_piece_tiles(b, 0, first, prof);
+    }
+  }
+  for (std::size_t begin = first; begin < n;) {
+    const std::size_t end = std::min(n, begin + piece);
     if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
+    else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(b, begin, end, prof);
     else filter_piece_tiles(b, begin, end, prof);
     begin = end;
   }
+  gate.setStatus(CL_COMPLETE);
+  queue_.flush();
   b.pass_ready = b.pieces.back().read;
 }
 
@@ -233,6 +260,20 @@ void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::siz
   fp.written = launch(queue_, tile_filter_, tiles_, Stage::Filter, prof);
   tile_capture_.set_args(width, height, plane_, sae_, sh, r, tw, th, scratch_);
   launch(queue_, tile_capture_, tiles_, Stage::Filter, prof);
+  read_piece(b, std::move(fp), prof);
+}
+
+// One work-item walks the piece in stream order (kernels/filter.cl, pl_filter_serial).
+void FilterStage::filter_piece_serial(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof) {
+  FilterPiece fp;
+  fp.begin = begin;
+  fp.end = end;
+  serial_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), static_cast<cl_uint>(end - begin),
+                   static_cast<cl_uint>(begin), static_cast<cl_uint>(sensor_.width),
+                   static_cast<cl_uint>(sensor_.height), plane_, sae_, static_cast<cl_long>(params_.refractory_same_us),
+                   static_cast<cl_long>(params_.refractory_opposite_us), static_cast<cl_long>(params_.max_age_us),
+                   static_cast<cl_int>(params_.radius), static_cast<cl_int>(params_.min_count), b.pass.get());
+  fp.written = launch(queue_, serial_, 1, Stage::Filter, prof);
   read_piece(b, std::move(fp), prof);
 }
 

@@ -15,7 +15,8 @@ namespace pltrack::opencl {
 // Which kernels compute the verdicts (the same ones: kernels/filter.cl).
 enum class FilterKernels {
   Events,  // one work-item per event: per-cell index lists (wide devices: GPUs)
-  Tiles,   // one work-item per tile of the sensor, its events in stream order (few fast cores: CPUs)
+  Tiles,   // one work-item per tile of the sensor, its events in stream order
+  Serial,  // one work-item for the whole piece, in stream order: the scalar filter (CPUs)
 };
 
 struct FilterLayout {
@@ -25,8 +26,8 @@ struct FilterLayout {
   std::size_t tile_local = 64;   // Tiles: work-group size cap (used only as far as 32 work-groups remain)
 };
 
-// The layout for a device: Tiles of 64 px on a CPU (few work-groups: PoCL
-// runs each on one thread), Events elsewhere.
+// The layout for a device: Serial on a CPU (one thread of the device at the
+// scalar filter's cost, the other cores left to the host), Events elsewhere.
 FilterLayout default_filter_layout(const cl::Device& device);
 
 class FilterStage {
@@ -53,6 +54,7 @@ class FilterStage {
             Profiler& prof);
   void filter_piece(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   void filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
+  void filter_piece_serial(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   std::uint32_t block_for(std::size_t n) const;
   void read_piece(DeviceBatch& b, FilterPiece fp, Profiler& prof);
 
@@ -75,6 +77,7 @@ class FilterStage {
   cl::Buffer scratch_;  // per tile: its region, both polarities (the halo cells are used)
   DeviceBuffer counts_, list_;
   KernelFn tile_count_, tile_scatter_, tile_filter_, tile_capture_;
+  KernelFn serial_;
 };
 
 }  // namespace pltrack::opencl

@@ -319,6 +319,7 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
   return {
       {"opencl_device", runtime_->device_name()},
       {"opencl_device_index", static_cast<std::int64_t>(runtime_->device_index())},
+      {"opencl_compute_units", static_cast<std::int64_t>(runtime_->compute_units())},
       {"kernel_sources", std::string(runtime_->sources_origin())},
       {"kernel_cache", std::string(runtime_->cache_status())},
       {"host_confirmations", c.host_confirmations},

@@ -34,6 +34,7 @@ std::filesystem::path ProgramCache::file_for(const cl::Platform& platform, const
   h = fnv1a(h, trim_info(device.getInfo<CL_DEVICE_NAME>()));
   h = fnv1a(h, trim_info(device.getInfo<CL_DEVICE_VERSION>()));
   h = fnv1a(h, trim_info(device.getInfo<CL_DRIVER_VERSION>()));
+  h = fnv1a(h, std::to_string(device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>()));  // a sub-device gets its own entry
   h = fnv1a(h, build_options);
   h = fnv1a(h, text);
   char name[64];

@@ -1,5 +1,6 @@
 #include "host/runtime.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +42,39 @@ ResolvedRuntimeOptions resolve_runtime_options(const RuntimeOptions& options) {
   return r;
 }
 
+cl::Device partition_device(const cl::Device& device, int compute_units) {
+  const cl_uint units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+  if (compute_units < 1 || static_cast<cl_uint>(compute_units) > units) {
+    throw std::runtime_error("--opencl-compute-units " + std::to_string(compute_units) + ": the device has " +
+                             std::to_string(units) + " compute units");
+  }
+  if (static_cast<cl_uint>(compute_units) == units) return device;
+  const std::vector<cl_device_partition_property> types = device.getInfo<CL_DEVICE_PARTITION_PROPERTIES>();
+  const auto supports = [&](cl_device_partition_property t) {
+    return std::find(types.begin(), types.end(), t) != types.end();
+  };
+  std::vector<cl_device_partition_property> props;
+  if (supports(CL_DEVICE_PARTITION_BY_COUNTS)) {
+    props = {CL_DEVICE_PARTITION_BY_COUNTS, static_cast<cl_device_partition_property>(compute_units),
+             CL_DEVICE_PARTITION_BY_COUNTS_LIST_END, 0};
+  } else if (supports(CL_DEVICE_PARTITION_EQUALLY)) {
+    props = {CL_DEVICE_PARTITION_EQUALLY, static_cast<cl_device_partition_property>(compute_units), 0};
+  } else {
+    throw std::runtime_error("--opencl-compute-units " + std::to_string(compute_units) +
+                             ": the device cannot be partitioned (it has " + std::to_string(units) +
+                             " compute units)");
+  }
+  std::vector<cl::Device> subs;
+  try {
+    cl::Device parent = device;
+    parent.createSubDevices(props.data(), &subs);
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe(e, "a sub-device of " + std::to_string(compute_units) + " compute units"));
+  }
+  if (subs.empty()) throw std::runtime_error("OpenCL: no sub-device of " + std::to_string(compute_units) + " compute units");
+  return subs.front();
+}
+
 Runtime::Runtime(const RuntimeOptions& options) {
   const ResolvedRuntimeOptions o = resolve_runtime_options(options);
   const std::vector<DeviceEntry> devices = enumerate_devices();
@@ -51,6 +85,8 @@ Runtime::Runtime(const RuntimeOptions& options) {
   const std::string text = program_text(kernel_sources(o.kernels_dir));
   try {
     device_name_ = trim_info(device_.getInfo<CL_DEVICE_NAME>());
+    if (options.compute_units > 0) device_ = partition_device(device_, options.compute_units);
+    compute_units_ = static_cast<int>(device_.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>());
     context_ = cl::Context(device_);
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL device " + std::to_string(index_)));

@@ -397,3 +397,53 @@ __kernel void pl_tile_capture(const uint width, const uint height, const uint pl
     }
   }
 }
+
+/* ---- Serial filter: one work-item walks the piece in stream order ----
+ *
+ * The scalar filter of the reference as a kernel, for CPU devices: a single
+ * work-item judges the events of the piece [base, base + n) one after the
+ * other against the surfaces and writes each event's time after its
+ * verdict, so every event sees exactly the surfaces after all earlier
+ * events (the definition, with nothing to prove). No lists, no scratch, one
+ * launch per piece; it keeps one core of the device busy and leaves the
+ * others (and the host thread) free. Launched with a global size of 1 (any
+ * work-group size works: the other work-items return). Integer arithmetic
+ * only. */
+__kernel void pl_filter_serial(__global const long* t, __global const ushort* ex, __global const ushort* ey,
+                               __global const uchar* ep, const uint n, const uint base, const uint width,
+                               const uint height, const uint plane, __global long* sae,
+                               const long refractory_same, const long refractory_opposite, const long max_age,
+                               const int radius, const int min_count, __global uchar* pass) {
+  if (get_global_id(0) != 0) return;
+  const int w = (int)width, h = (int)height;
+  for (uint i = base; i < base + n; ++i) {
+    const int x = ex[i], y = ey[i];
+    const uint p = ep[i];
+    const long ti = t[i];
+    const uint cell = (uint)y * width + (uint)x;
+    __global long* same = sae + p * plane;
+    const long own = same[cell];
+    const int rested = (ti - own >= refractory_same) & (ti - sae[(1u - p) * plane + cell] >= refractory_opposite);
+    const long oldest = ti - max_age;
+    int count = 0;
+    if (radius == 2 && x >= 2 && y >= 2 && x + 2 < w && y + 2 < h) {
+      /* The usual 5 x 5 window inside the sensor: every cell counted, no
+       * branch (the refractory result decides at the end). */
+      __global const long* row = same + cell - 2 * width - 2;
+      for (int r = 0; r < 5; ++r, row += width) {
+        count += (row[0] >= oldest) + (row[1] >= oldest) + (row[2] >= oldest) + (row[3] >= oldest) +
+                 (row[4] >= oldest);
+      }
+    } else if (rested) {
+      const int x0 = max(0, x - radius), x1 = min(w - 1, x + radius);
+      const int y0 = max(0, y - radius), y1 = min(h - 1, y + radius);
+      for (int yy = y0; yy <= y1; ++yy) {
+        __global const long* row = same + (uint)yy * width;
+        for (int xx = x0; xx <= x1; ++xx) count += row[xx] >= oldest ? 1 : 0;
+      }
+    }
+    count -= own >= oldest ? 1 : 0; /* the event's own cell is not a neighbour */
+    pass[i] = (uchar)(rested & (count >= min_count));
+    same[cell] = ti;
+  }
+}

@@ -41,6 +41,7 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSiz
       opencl::RuntimeOptions ro;
       ro.device = options_.device;
       ro.kernels_dir = options_.kernels_dir;
+      ro.compute_units = options_.opencl_compute_units;
       opencl_runtime_ = opencl::make_runtime(ro);
     }
     opencl::OpenClOptions oo;
@@ -48,7 +49,9 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSiz
     if (options_.opencl_filter_piece > 0) oo.filter_piece = options_.opencl_filter_piece;
     if (options_.opencl_filter_kernels >= 0) {
       opencl::FilterLayout layout = opencl::default_filter_layout(opencl_runtime_->device());
-      layout.kernels = options_.opencl_filter_kernels == 0 ? opencl::FilterKernels::Events : opencl::FilterKernels::Tiles;
+      layout.kernels = options_.opencl_filter_kernels == 0   ? opencl::FilterKernels::Events
+                       : options_.opencl_filter_kernels == 1 ? opencl::FilterKernels::Tiles
+                                                             : opencl::FilterKernels::Serial;
       oo.filter_layout = layout;
     }
     return std::make_unique<opencl::OpenClBackend>(opencl_runtime_, sensor, params, oo);

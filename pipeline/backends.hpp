@@ -25,7 +25,8 @@ struct BackendOptions {
   // (-1: the device's default, docs/opencl.md; 0: every one by the kernel).
   long long opencl_match_min = -1;
   std::size_t opencl_filter_piece = 0;  // OpenCL: events per filter launch (0: the default)
-  int opencl_filter_kernels = -1;       // OpenCL: 0 per event, 1 per tile (-1: the device's default)
+  int opencl_compute_units = 0;         // OpenCL: a sub-device of N compute units (0: the device's default)
+  int opencl_filter_kernels = -1;       // OpenCL: 0 per event, 1 per tile, 2 serial (-1: the device's default)
 };
 
 class BackendFactory {

@@ -7,12 +7,13 @@
 # to build-bench/bench_backends.json.
 #
 #   scripts/bench-backends.sh [--long FILE.bin]... [--build DIR] [--batches N,N,...] [--before]
-#                             [--filter REGEX] [--interleave]
+#                             [--filter REGEX] [--interleave] [--compute-units N]
 #   default long streams: pltrack simulate powerline-flight --duration 20 and
 #   dense-64 --duration 5 (seed 1); --before adds the opencl design before
 #   issue 10 (opencl-before); --filter: Google Benchmark's --benchmark_filter;
 #   --interleave: the repetitions of all benchmarks in random order (on a
-#   shared machine both backends then see the same load)
+#   shared machine both backends then see the same load); --compute-units N:
+#   the opencl variants on a sub-device of N compute units
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-bench
@@ -26,7 +27,8 @@ while [ $# -gt 0 ]; do
     --before) extra+=(--before); shift ;;
     --filter) extra+=(--benchmark_filter="$2"); shift 2 ;;
     --interleave) extra+=(--benchmark_enable_random_interleaving=true); shift ;;
-    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR] [--batches N,N,...] [--before] [--filter REGEX] [--interleave]" >&2
+    --compute-units) extra+=(--compute-units "$2"); shift 2 ;;
+    *) echo "usage: scripts/bench-backends.sh [--long FILE.bin] [--build DIR] [--batches N,N,...] [--before] [--filter REGEX] [--interleave] [--compute-units N]" >&2
        exit 2 ;;
   esac
 done

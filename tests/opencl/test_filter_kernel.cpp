@@ -68,7 +68,7 @@ void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc
   EXPECT_LT(passed, stream.size()) << what;
 }
 
-// Both filter kernels (per event, per tile), whole batches and pieces of a
+// Every filter kernel set (per event, per tile, serial), whole batches and pieces of a
 // batch, tiles smaller than the window (an event in up to 9 tile regions),
 // one event per block, and the work-group sizes 1 and 64.
 void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, const EventBatch& stream, std::size_t batch,
@@ -88,6 +88,9 @@ void expect_filter_identity(const opencl::Runtime& rt, const FilterCase& fc, con
       {"tiles 64, work-groups of 1, pieces of 4096 (the first 512)", {FilterKernels::Tiles, 64, 512, 1}, 4096, 512},
       {"tiles 4, blocks of 3, small pieces", {FilterKernels::Tiles, 4, 3, 64}, small},
       {"tiles 1, blocks of 1, whole", {FilterKernels::Tiles, 1, 1, 64}, whole},
+      {"serial, whole", {FilterKernels::Serial, 64, 512, 64}, whole},
+      {"serial, small pieces", {FilterKernels::Serial, 64, 512, 64}, small},
+      {"serial, pieces of 4096 (the first 512)", {FilterKernels::Serial, 64, 512, 64}, 4096, 512},
   };
   const bool large = fc.sensor.width * fc.sensor.height > 100000;
   for (Variant v : variants) {
@@ -262,6 +265,59 @@ TEST(OpenClFilter, ExactThresholds) {
   EXPECT_EQ(checked, targets.size());
   for (const std::size_t batch : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{5}, std::size_t{1000}}) {
     expect_filter_identity(*rt, fc, stream, batch, "thresholds, batch " + std::to_string(batch));
+  }
+}
+
+// The neighbour at the age limit (-1, 0, +1 us) in every cell of the 5 x 5
+// window, both polarities, windows inside the sensor and cut by its edges:
+// the serial kernel counts an inside window without a loop over its cells,
+// so every one of them must be checked at the boundary.
+TEST(OpenClFilter, AgeLimitAtEveryWindowCell) {
+  PLTRACK_REQUIRE_OPENCL(rt);
+  const Params params;
+  const FilterCase fc{{40, 40}, params};
+  const Micros max_age = params.neighbourhood_max_age_us;
+  const int need = params.neighbourhood_min_count;
+  ASSERT_EQ(params.neighbourhood_size, 5);
+  ASSERT_GE(need, 1);
+  std::vector<Event> evs;
+  Micros base = 10'000'000;
+  const int centres[][2] = {{20, 20}, {2, 2}, {37, 37}, {0, 20}, {20, 39}, {1, 1}};
+  std::size_t targets = 0;
+  for (const auto& c : centres) {
+    const int cx = c[0], cy = c[1];
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int ax = cx + dx, ay = cy + dy;
+        if ((dx == 0 && dy == 0) || ax < 0 || ay < 0 || ax >= 40 || ay >= 40) continue;
+        for (const Micros d : {-1, 0, 1}) {
+          for (const std::uint8_t p : {0, 1}) {
+            base += 2'000'000;  // every earlier cell is long stale
+            const Micros te = base + 100000;
+            // need - 1 fresh neighbours elsewhere in the window, then the aged one decides.
+            int fresh = 0;
+            for (int fy = -2; fy <= 2 && fresh < need - 1; ++fy) {
+              for (int fx = -2; fx <= 2 && fresh < need - 1; ++fx) {
+                const int nx = cx + fx, ny = cy + fy;
+                if ((fx == 0 && fy == 0) || (fx == dx && fy == dy) || nx < 0 || ny < 0 || nx >= 40 || ny >= 40) continue;
+                evs.push_back(Event{te - 10, static_cast<std::uint16_t>(nx), static_cast<std::uint16_t>(ny), p});
+                ++fresh;
+              }
+            }
+            evs.push_back(Event{te - (max_age + d), static_cast<std::uint16_t>(ax), static_cast<std::uint16_t>(ay), p});
+            evs.push_back(Event{te, static_cast<std::uint16_t>(cx), static_cast<std::uint16_t>(cy), p});
+            ++targets;
+          }
+        }
+      }
+    }
+  }
+  std::stable_sort(evs.begin(), evs.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  EventBatch stream;
+  for (const Event& e : evs) stream.push_back(e);
+  ASSERT_GT(targets, 400u);
+  for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{1000}, stream.size()}) {
+    expect_filter_identity(*rt, fc, stream, batch, "age limit in every window cell, batch " + std::to_string(batch));
   }
 }
 

@@ -187,6 +187,8 @@ TEST(OpenClIdentity, EveryPathEveryBatchSize) {
       {"host matching, tile filter, pieces of 7 (333)", never, FilterKernels::Tiles, 8, 7},
       {"host matching, per-event filter, pieces of 1 (333)", never, FilterKernels::Events, 32, 1},
       {"both, tile filter, pieces of 1000", 0, FilterKernels::Tiles, 16, 1000},  // match_min set per batch below
+      {"host matching, serial filter, pieces of 8192", never, FilterKernels::Serial, 64, 8192},
+      {"kernel matching, serial filter, pieces of 7 (333)", 0, FilterKernels::Serial, 64, 7},
   };
   for (const std::size_t batch : kBatchSizes) {
     // One microbatch per event or per seven: a shorter prefix.
@@ -250,6 +252,54 @@ TEST(OpenClIdentity, HostOnlyPolicyGivesTheSameBytes) {
     EXPECT_TRUE(ref.first == ocl.first) << "host_hits_max " << hits << " grid " << grid;
     EXPECT_TRUE(ref.second == ocl.second) << "host_hits_max " << hits << " grid " << grid;
   }
+}
+
+
+// Every compute-unit count (a sub-device of 1 .. all of the device's compute
+// units, --opencl-compute-units) gives the reference's bytes, with each
+// filter kernel set and both match paths; counts out of range are errors.
+TEST(OpenClIdentity, EveryComputeUnitCountGivesTheReferenceBytes) {
+  PLTRACK_REQUIRE_OPENCL(rt);
+  using opencl::FilterKernels;
+  test::TempDir tmp;
+  const test::LoadedEvents sim =
+      test::read_events(test::simulate_file(tmp, "sim.bin", "powerline-flight", 0.6, 1), 1u << 30);
+  const EventBatch& s = sim.events;
+  const SensorSize sensor = sim.sensor;
+  const Params p;
+  const auto ref = run_stream(s, sensor, p, std::make_unique<ReferenceBackend>(sensor, p), 4096, 4099);
+  ASSERT_GT(s.size(), 10000u);
+  ASSERT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 0) << "the stream must produce tracks";
+  const int units = static_cast<int>(rt->device().getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>());
+  ASSERT_GE(units, 1);
+  for (int k = 1; k <= units; ++k) {
+    opencl::RuntimeOptions ro;
+    ro.compute_units = k;
+    const auto sub = std::make_shared<opencl::Runtime>(ro);
+    EXPECT_EQ(sub->compute_units(), k);
+    EXPECT_EQ(static_cast<int>(sub->device().getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>()), k);
+    for (const FilterKernels kernels : {FilterKernels::Serial, FilterKernels::Tiles, FilterKernels::Events}) {
+      for (const std::size_t match_min : {opencl::OpenClOptions::kNeverKernel, std::size_t{0}}) {
+        opencl::OpenClOptions oo;
+        oo.match_min_events = match_min;
+        oo.filter_piece = 1000;
+        oo.filter_layout = opencl::FilterLayout{kernels, 16, 256, 1};
+        const std::string what = "compute units " + std::to_string(k) + ", filter " +
+                                 std::to_string(static_cast<int>(kernels)) + ", match_min " +
+                                 (match_min == 0 ? "0" : "never");
+        const PathRun r = run_paths(s, sensor, p, oo, sub, 4096, 4099);
+        EXPECT_TRUE(r.labels == ref.first) << what << ": labels differ";
+        EXPECT_TRUE(r.tracks == ref.second) << what << ": tracks differ";
+        if (match_min == 0) {
+          EXPECT_GT(r.counters.match_launches, 0u) << what;
+        }
+      }
+    }
+  }
+  opencl::RuntimeOptions too_many;
+  too_many.compute_units = units + 1;
+  EXPECT_THROW(opencl::Runtime{too_many}, std::runtime_error);
+  EXPECT_THROW(opencl::partition_device(rt->device(), 0), std::runtime_error);
 }
 
 }  // namespace

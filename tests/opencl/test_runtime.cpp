@@ -109,6 +109,30 @@ TEST(OpenClCli, TrackWithTheOpenClBackendGivesTheReferenceBytes) {
   }
 }
 
+TEST(OpenClCli, ComputeUnitsOption) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
+  test::TempDir tmp;
+  const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
+  const auto a = test::run_cli("track " + in + " --batch 777 --tracks " + tmp.file("a.csv") + " --labels " + tmp.file("a.lab"), tmp);
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto b = test::run_cli("track " + in + " --backend opencl --opencl-compute-units 1 --batch 777 --tracks " +
+                                   tmp.file("b.csv") + " --labels " + tmp.file("b.lab") + " --summary " + tmp.file("b.json"),
+                               tmp);
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_TRUE(test::read_file(tmp.file("a.csv")) == test::read_file(tmp.file("b.csv")));
+  EXPECT_TRUE(test::read_file(tmp.file("a.lab")) == test::read_file(tmp.file("b.lab")));
+  EXPECT_NE(test::read_file(tmp.file("b.json")).find("\"opencl_compute_units\": 1"), std::string::npos);
+  const auto zero = test::run_cli("track " + in + " --backend opencl --opencl-compute-units 0", tmp);
+  EXPECT_NE(zero.code, 0);
+  EXPECT_NE(zero.err.find("--opencl-compute-units must be >= 1"), std::string::npos) << zero.err;
+  const auto many = test::run_cli("track " + in + " --backend opencl --opencl-compute-units 100000", tmp);
+  EXPECT_EQ(many.code, 1);
+  EXPECT_NE(many.err.find("compute units"), std::string::npos) << many.err;
+  const auto ref = test::run_cli("track " + in + " --opencl-compute-units 1", tmp);
+  EXPECT_NE(ref.code, 0);
+  EXPECT_NE(ref.err.find("applies to --backend opencl only"), std::string::npos) << ref.err;
+}
+
 TEST(OpenClCli, BadDeviceFailsClearly) {
   PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
   test::TempDir tmp;
