@@ -9,6 +9,13 @@ namespace pltrack::opencl {
 namespace {
 
 constexpr std::uint32_t kSerialMax = 1024;  // the top scan level is scanned by one work-item
+constexpr Micros kAgeLimit = Micros{1} << 30;  // serial kernels: events within [base, base + 2^30) (filter.cl)
+constexpr cl_uint kOld = 0x80000000u;          // PL_OLD
+
+bool fits_serial(const FilterParams& p) {
+  const auto ok = [](Micros v) { return v >= 0 && v < kAgeLimit; };
+  return ok(p.refractory_same_us) && ok(p.refractory_opposite_us) && ok(p.max_age_us);
+}
 
 std::uint32_t chunks(std::uint32_t n) { return (n + PL_SCAN_CHUNK - 1) / PL_SCAN_CHUNK; }
 
@@ -37,6 +44,7 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
   }
   plane_ = static_cast<std::uint32_t>(plane);
   keys_ = 2 * plane_;
+  if (layout_.kernels == FilterKernels::Serial && !fits_serial(params_)) layout_.kernels = FilterKernels::Tiles;
   const cl::Program& prog = rt.program();
   const cl::Device& dev = rt.device();
   // Only the kernels of the layout (each costs a little to create: a
@@ -56,16 +64,23 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
     update_ = KernelFn(prog, "pl_sae_update", dev);
   }
 
-  sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
   Profiler setup;
-  // Every cell starts at "never".
-  fill_i64_.set_args(sae_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
-  launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  if (layout_.kernels != FilterKernels::Serial) {
+    sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
+    // Every cell starts at "never".
+    fill_i64_.set_args(sae_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
+    launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  }
   if (layout_.kernels == FilterKernels::Events) {
     cnt_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
     off_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
   } else if (layout_.kernels == FilterKernels::Serial) {
     serial_ = KernelFn(prog, "pl_filter_serial", dev, 1);
+    rebase_ = KernelFn(prog, "pl_sae32_rebase", dev);
+    fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+    sae32_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_int));
+    fill_u32_.set_args(sae32_, static_cast<cl_uint>(keys_), kOld);  // every cell "old": never written
+    launch(queue_, fill_u32_, keys_, Stage::Filter, setup);
   } else {
     const int ts = layout_.tile_px, r = params_.radius;
     tw_ = (sensor.width + ts - 1) / ts;
@@ -163,28 +178,41 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   cl::UserEvent gate(context_);
   const std::vector<cl::Event> after{gate};
   // The first piece's events first (its launch waits only for them), then the rest.
-  const std::size_t first = std::min(n, first_piece);
+  const std::size_t first = piece_end(events, 0, first_piece);
   for (const auto& [from, count] : {std::pair{std::size_t{0}, first}, std::pair{first, n - first}}) {
     write_async(queue_, b.t.get(), events.t, from, count, prof, from == 0 ? &after : nullptr);
     write_async(queue_, b.x.get(), events.x, from, count, prof);
     write_async(queue_, b.y.get(), events.y, from, count, prof);
     write_async(queue_, b.p.get(), events.p, from, count, prof);
-    if (from == 0) {
-      if (layout_.kernels == FilterKernels::Events) filter_piece(b, 0, first, prof);
-      else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(b, 0, first, prof);
-      else filter_piece_tiles(b, 0, first, prof);
-    }
+    if (from == 0) filter_piece_any(events, b, 0, first, prof);
   }
   for (std::size_t begin = first; begin < n;) {
-    const std::size_t end = std::min(n, begin + piece);
-    if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
-    else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(b, begin, end, prof);
-    else filter_piece_tiles(b, begin, end, prof);
+    const std::size_t end = piece_end(events, begin, piece);
+    filter_piece_any(events, b, begin, end, prof);
     begin = end;
   }
   gate.setStatus(CL_COMPLETE);
   queue_.flush();
   b.pass_ready = b.pieces.back().read;
+}
+
+// The end of the piece from `begin`: at most `size` events and, for the
+// serial kernels, less than 2^29 us from its first event (so that one move of
+// the base keeps the whole piece within [base, base + 2^30)).
+std::size_t FilterStage::piece_end(const EventBatch& events, std::size_t begin, std::size_t size) const {
+  const std::size_t end = std::min(events.size(), begin + size);
+  if (layout_.kernels != FilterKernels::Serial) return end;
+  const auto first_far = std::lower_bound(events.t.begin() + static_cast<std::ptrdiff_t>(begin),
+                                          events.t.begin() + static_cast<std::ptrdiff_t>(end),
+                                          events.t[begin] + kAgeLimit / 2);
+  return std::max(begin + 1, static_cast<std::size_t>(first_far - events.t.begin()));
+}
+
+void FilterStage::filter_piece_any(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end,
+                                   Profiler& prof) {
+  if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
+  else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(events, b, begin, end, prof);
+  else filter_piece_tiles(b, begin, end, prof);
 }
 
 // Pieces run in order on the in-order queue: each sees the surfaces the
@@ -263,22 +291,43 @@ void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::siz
   read_piece(b, std::move(fp), prof);
 }
 
-// One work-item walks the piece in stream order (kernels/filter.cl, pl_filter_serial).
-void FilterStage::filter_piece_serial(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof) {
+// One work-item walks the piece in stream order (kernels/filter.cl,
+// pl_filter_serial), on surfaces relative to base32_: the base moves to the
+// piece's first event when its last one would be 2^30 us or more past it.
+void FilterStage::filter_piece_serial(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end,
+                                      Profiler& prof) {
+  const Micros t0 = events.t[begin], t1 = events.t[end - 1];
+  if (!based_) {
+    base32_ = t0;
+    based_ = true;
+  } else if (t1 - base32_ >= kAgeLimit) {  // then t0 > base32_: the piece spans less than 2^29 us
+    rebase_.set_args(sae32_, static_cast<cl_uint>(keys_), static_cast<cl_long>(t0 - base32_));
+    launch(queue_, rebase_, keys_, Stage::Filter, prof);
+    base32_ = t0;
+  }
   FilterPiece fp;
   fp.begin = begin;
   fp.end = end;
   serial_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), static_cast<cl_uint>(end - begin),
                    static_cast<cl_uint>(begin), static_cast<cl_uint>(sensor_.width),
-                   static_cast<cl_uint>(sensor_.height), plane_, sae_, static_cast<cl_long>(params_.refractory_same_us),
-                   static_cast<cl_long>(params_.refractory_opposite_us), static_cast<cl_long>(params_.max_age_us),
-                   static_cast<cl_int>(params_.radius), static_cast<cl_int>(params_.min_count), b.pass.get());
+                   static_cast<cl_uint>(sensor_.height), plane_, sae32_, static_cast<cl_long>(base32_),
+                   static_cast<cl_int>(params_.refractory_same_us), static_cast<cl_int>(params_.refractory_opposite_us),
+                   static_cast<cl_int>(params_.max_age_us), static_cast<cl_int>(params_.radius),
+                   static_cast<cl_int>(params_.min_count), b.pass.get());
   fp.written = launch(queue_, serial_, 1, Stage::Filter, prof);
   read_piece(b, std::move(fp), prof);
 }
 
 std::vector<Micros> FilterStage::read_surfaces() {
   std::vector<Micros> out(keys_);
+  if (layout_.kernels == FilterKernels::Serial) {
+    std::vector<cl_int> rel(keys_);
+    queue_.enqueueReadBuffer(sae32_, CL_TRUE, 0, rel.size() * sizeof(cl_int), rel.data());
+    for (std::size_t k = 0; k < rel.size(); ++k) {
+      out[k] = rel[k] == static_cast<cl_int>(kOld) ? kNever : base32_ + rel[k];
+    }
+    return out;
+  }
   queue_.enqueueReadBuffer(sae_, CL_TRUE, 0, out.size() * sizeof(Micros), out.data());
   return out;
 }

@@ -16,7 +16,8 @@ namespace pltrack::opencl {
 enum class FilterKernels {
   Events,  // one work-item per event: per-cell index lists (wide devices: GPUs)
   Tiles,   // one work-item per tile of the sensor, its events in stream order
-  Serial,  // one work-item for the whole piece, in stream order: the scalar filter (CPUs)
+  Serial,  // one work-item for the whole piece, in stream order: the scalar filter (CPUs); Tiles where a
+           // parameter age is 2^30 us or more
 };
 
 struct FilterLayout {
@@ -45,7 +46,9 @@ class FilterStage {
                std::size_t piece = static_cast<std::size_t>(-1), std::size_t first_piece = 0);
 
   // The surfaces after every enqueued batch (blocking), plane p at
-  // p * width * height, row-major: for tests.
+  // p * width * height, row-major: for tests. Serial kernels: cells older
+  // than 2^30 us before their base (which trails the stream by at most
+  // that) read as kNever.
   std::vector<Micros> read_surfaces();
 
  private:
@@ -54,8 +57,10 @@ class FilterStage {
             Profiler& prof);
   void filter_piece(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   void filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
-  void filter_piece_serial(DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
+  void filter_piece_serial(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
+  void filter_piece_any(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end, Profiler& prof);
   std::uint32_t block_for(std::size_t n) const;
+  std::size_t piece_end(const EventBatch& events, std::size_t begin, std::size_t size) const;
   void read_piece(DeviceBatch& b, FilterPiece fp, Profiler& prof);
 
   cl::Context context_;
@@ -77,7 +82,11 @@ class FilterStage {
   cl::Buffer scratch_;  // per tile: its region, both polarities (the halo cells are used)
   DeviceBuffer counts_, list_;
   KernelFn tile_count_, tile_scatter_, tile_filter_, tile_capture_;
-  KernelFn serial_;
+  // Serial: 32-bit surfaces relative to base32_ (kernels/filter.cl).
+  KernelFn serial_, rebase_;
+  cl::Buffer sae32_;
+  Micros base32_ = 0;
+  bool based_ = false;
 };
 
 }  // namespace pltrack::opencl

@@ -404,33 +404,47 @@ __kernel void pl_tile_capture(const uint width, const uint height, const uint pl
  * work-item judges the events of the piece [base, base + n) one after the
  * other against the surfaces and writes each event's time after its
  * verdict, so every event sees exactly the surfaces after all earlier
- * events (the definition, with nothing to prove). No lists, no scratch, one
- * launch per piece; it keeps one core of the device busy and leaves the
- * others (and the host thread) free. Launched with a global size of 1 (any
- * work-group size works: the other work-items return). Integer arithmetic
- * only. */
+ * events. No lists, no scratch, one launch per piece; it keeps one core of
+ * the device busy and leaves the others (and the host thread) free.
+ * Launched with a global size of 1 (any work-group size works: the other
+ * work-items return). Integer arithmetic only.
+ *
+ * Its surfaces hold 32-bit times relative to a base `tb` (the host's), half
+ * the memory traffic of 64-bit times: a cell is either exact (s = v - tb,
+ * s >= -2^30) or PL_OLD (never written, or older than tb - 2^30). The host
+ * keeps every event within [tb, tb + 2^30) (pl_sae32_rebase moves tb) and
+ * uses these kernels only when every parameter age is below 2^30 us. Then,
+ * with r = t - tb in [0, 2^30): for an exact cell r - s = t - v and
+ * s >= r - max_age <=> v >= t - max_age, exactly; for a PL_OLD cell the true
+ * age exceeds 2^30 (or the cell is "never"), so the refractory tests pass
+ * and the cell is no neighbour, and the kernel finds the same: r - PL_OLD
+ * >= 2^31 (in 64 bits), and PL_OLD < r - max_age (> -2^30). */
+#define PL_OLD ((int)0x80000000)
+#define PL_AGE_LIMIT ((long)1 << 30)
+
 __kernel void pl_filter_serial(__global const long* t, __global const ushort* ex, __global const ushort* ey,
                                __global const uchar* ep, const uint n, const uint base, const uint width,
-                               const uint height, const uint plane, __global long* sae,
-                               const long refractory_same, const long refractory_opposite, const long max_age,
+                               const uint height, const uint plane, __global int* sae, const long tb,
+                               const int refractory_same, const int refractory_opposite, const int max_age,
                                const int radius, const int min_count, __global uchar* pass) {
   if (get_global_id(0) != 0) return;
   const int w = (int)width, h = (int)height;
   for (uint i = base; i < base + n; ++i) {
     const int x = ex[i], y = ey[i];
     const uint p = ep[i];
-    const long ti = t[i];
+    const int r = (int)(t[i] - tb); /* [0, 2^30): the host's invariant */
     const uint cell = (uint)y * width + (uint)x;
-    __global long* same = sae + p * plane;
-    const long own = same[cell];
-    const int rested = (ti - own >= refractory_same) & (ti - sae[(1u - p) * plane + cell] >= refractory_opposite);
-    const long oldest = ti - max_age;
+    __global int* same = sae + p * plane;
+    const int own = same[cell];
+    const int rested = ((long)r - (long)own >= (long)refractory_same) &
+                       ((long)r - (long)sae[(1u - p) * plane + cell] >= (long)refractory_opposite);
+    const int oldest = r - max_age; /* > -2^30 */
     int count = 0;
     if (radius == 2 && x >= 2 && y >= 2 && x + 2 < w && y + 2 < h) {
       /* The usual 5 x 5 window inside the sensor: every cell counted, no
        * branch (the refractory result decides at the end). */
-      __global const long* row = same + cell - 2 * width - 2;
-      for (int r = 0; r < 5; ++r, row += width) {
+      __global const int* row = same + cell - 2 * width - 2;
+      for (int k = 0; k < 5; ++k, row += width) {
         count += (row[0] >= oldest) + (row[1] >= oldest) + (row[2] >= oldest) + (row[3] >= oldest) +
                  (row[4] >= oldest);
       }
@@ -438,12 +452,23 @@ __kernel void pl_filter_serial(__global const long* t, __global const ushort* ex
       const int x0 = max(0, x - radius), x1 = min(w - 1, x + radius);
       const int y0 = max(0, y - radius), y1 = min(h - 1, y + radius);
       for (int yy = y0; yy <= y1; ++yy) {
-        __global const long* row = same + (uint)yy * width;
+        __global const int* row = same + (uint)yy * width;
         for (int xx = x0; xx <= x1; ++xx) count += row[xx] >= oldest ? 1 : 0;
       }
     }
     count -= own >= oldest ? 1 : 0; /* the event's own cell is not a neighbour */
     pass[i] = (uchar)(rested & (count >= min_count));
-    same[cell] = ti;
+    same[cell] = r;
   }
+}
+
+/* The base moves forward by delta > 0: exact cells shift, those that fall
+ * below -2^30 become PL_OLD (older than any parameter age). */
+__kernel void pl_sae32_rebase(__global int* sae, const uint n, const long delta) {
+  const uint k = (uint)get_global_id(0);
+  if (k >= n) return;
+  const int s = sae[k];
+  if (s == PL_OLD) return;
+  const long v = (long)s - delta;
+  sae[k] = v < -PL_AGE_LIMIT ? PL_OLD : (int)v;
 }

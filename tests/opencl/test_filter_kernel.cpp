@@ -3,6 +3,7 @@
 // row (the device surfaces carry the state), and the surfaces themselves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "host/filter_stage.hpp"
@@ -39,7 +40,12 @@ void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc
     stage.enqueue(part, db, prof, piece, first_piece);
     const std::size_t first = first_piece == 0 ? piece : first_piece;
     const std::size_t rest = part.size() <= first ? 0 : part.size() - first;
-    EXPECT_EQ(db.pieces.size(), 1 + (rest + piece - 1) / piece) << what;
+    if (layout.kernels == opencl::FilterKernels::Serial) {
+      // Serial pieces also end before 2^29 us from their first event.
+      EXPECT_GE(db.pieces.size(), 1 + (rest + piece - 1) / piece) << what;
+    } else {
+      EXPECT_EQ(db.pieces.size(), 1 + (rest + piece - 1) / piece) << what;
+    }
     db.pass_ready.wait();
     for (std::size_t i = 0; i < part.size(); ++i) {
       const bool expect = ref.process(part[i]);
@@ -58,7 +64,13 @@ void expect_filter_identity_with(const opencl::Runtime& rt, const FilterCase& fc
     for (int y = 0; y < fc.sensor.height; ++y) {
       for (int x = 0; x < fc.sensor.width; ++x) {
         const std::size_t k = (static_cast<std::size_t>(p) * fc.sensor.height + y) * fc.sensor.width + x;
-        diff += sae[k] != ref_sae.at(p, x, y);
+        // The serial kernels and SaeFilter's compact surface forget cells
+        // more than 2^30 us older than their base (which trails the last
+        // event by less than that): "never" then, on either side.
+        const Micros a = sae[k], r = ref_sae.at(p, x, y);
+        const Micros horizon = stream.empty() ? kNever : stream.t.back() - (Micros{1} << 30);
+        const bool forgotten = (a == kNever && r < horizon) || (r == kNever && a < horizon);
+        diff += a != r && !forgotten;
       }
     }
   }
@@ -190,6 +202,14 @@ TEST(OpenClFilter, WindowAndCountParameters) {
     expect_filter_identity(*rt, fc, s, 1000,
                            "window " + std::to_string(size) + ", count " + std::to_string(count));
   }
+  // Ages of 2^30 us and more do not fit the serial kernels' 32-bit times:
+  // that layout takes the tile kernels then.
+  FilterCase big{{10, 8}, Params{}};
+  big.params.neighbourhood_max_age_us = Micros{1} << 31;
+  big.params.refractory_same_us = Micros{1} << 30;
+  big.params.refractory_opposite_us = 100;
+  const EventBatch s = dense_stream(7, 8000, big.sensor, steps);
+  expect_filter_identity(*rt, big, s, 1000, "ages of 2^30 us and more");
 }
 
 // Every threshold of §3 hit exactly: refractory same / opposite polarity at
@@ -265,6 +285,47 @@ TEST(OpenClFilter, ExactThresholds) {
   EXPECT_EQ(checked, targets.size());
   for (const std::size_t batch : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{5}, std::size_t{1000}}) {
     expect_filter_identity(*rt, fc, stream, batch, "thresholds, batch " + std::to_string(batch));
+  }
+}
+
+// Long streams and long gaps: the serial kernels keep 32-bit times relative
+// to a base that moves with the stream (every 2^30 us, 17.9 min), forgetting
+// cells older than that. Events around every such move, neighbours and
+// refractory partners just inside the parameter ages across a move, gaps of
+// 2^29 - 1, 2^29, 2^30 +- 1 and 2^40 us, times near +-2^59.
+TEST(OpenClFilter, SerialBaseMovesExactly) {
+  PLTRACK_REQUIRE_OPENCL(rt);
+  const Params params;
+  const FilterCase fc{{32, 32}, params};
+  std::mt19937_64 rng(5);
+  std::vector<Event> evs;
+  const Micros gaps[] = {1, 1000, (Micros{1} << 29) - 1, Micros{1} << 29, (Micros{1} << 30) - 1, Micros{1} << 30,
+                         (Micros{1} << 30) + 1, params.neighbourhood_max_age_us, params.refractory_same_us,
+                         Micros{1} << 40};
+  for (const Micros start : {Micros{0}, -(Micros{1} << 59), (Micros{1} << 59) - (Micros{1} << 45)}) {
+    Micros t = start;
+    for (int round = 0; round < 40; ++round) {
+      // A dense little burst around (16, 16): verdicts of both kinds.
+      for (int k = 0; k < 60; ++k) {
+        t += static_cast<Micros>(rng() % 3000);
+        evs.push_back(Event{t, static_cast<std::uint16_t>(13 + rng() % 7), static_cast<std::uint16_t>(13 + rng() % 7),
+                            static_cast<std::uint8_t>(rng() % 2)});
+      }
+      t += gaps[rng() % 10];
+    }
+  }
+  std::vector<Event> sorted;
+  // Three streams one after the other would go back in time: keep each apart.
+  for (std::size_t part = 0; part < 3; ++part) {
+    sorted.assign(evs.begin() + static_cast<std::ptrdiff_t>(part * 2400),
+                  evs.begin() + static_cast<std::ptrdiff_t>((part + 1) * 2400));
+    EventBatch stream;
+    for (const Event& e : sorted) stream.push_back(e);
+    ASSERT_TRUE(std::is_sorted(stream.t.begin(), stream.t.end()));
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{500}, stream.size()}) {
+      expect_filter_identity(*rt, fc, stream, batch, "base moves, part " + std::to_string(part) + ", batch " +
+                                                         std::to_string(batch));
+    }
   }
 }
 
