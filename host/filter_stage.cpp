@@ -177,17 +177,24 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   // contended enqueue cost tens of microseconds to milliseconds off the CPU).
   cl::UserEvent gate(context_);
   const std::vector<cl::Event> after{gate};
-  // The first piece's events first (its launch waits only for them), then the rest.
-  const std::size_t first = piece_end(events, 0, first_piece);
-  for (const auto& [from, count] : {std::pair{std::size_t{0}, first}, std::pair{first, n - first}}) {
-    write_async(queue_, b.t.get(), events.t, from, count, prof, from == 0 ? &after : nullptr);
-    write_async(queue_, b.x.get(), events.x, from, count, prof);
-    write_async(queue_, b.y.get(), events.y, from, count, prof);
-    write_async(queue_, b.p.get(), events.p, from, count, prof);
-    if (from == 0) filter_piece_any(events, b, 0, first, prof);
-  }
-  for (std::size_t begin = first; begin < n;) {
-    const std::size_t end = piece_end(events, begin, piece);
+  // The events go up in three parts, each just before the first piece that
+  // reads it: the first piece's, the second's, then the rest. The host waits
+  // for the first piece, then commits it while the device filters the
+  // second, which so does not wait behind the copy of the whole chunk.
+  std::size_t uploaded = 0;
+  int part = 0;
+  for (std::size_t begin = 0; begin < n;) {
+    const std::size_t end = piece_end(events, begin, begin == 0 ? first_piece : piece);
+    if (end > uploaded) {
+      const std::size_t to = part < 2 ? end : n;
+      const std::size_t count = to - uploaded;
+      write_async(queue_, b.t.get(), events.t, uploaded, count, prof, part == 0 ? &after : nullptr);
+      write_async(queue_, b.x.get(), events.x, uploaded, count, prof);
+      write_async(queue_, b.y.get(), events.y, uploaded, count, prof);
+      write_async(queue_, b.p.get(), events.p, uploaded, count, prof);
+      uploaded = to;
+      ++part;
+    }
     filter_piece_any(events, b, begin, end, prof);
     begin = end;
   }

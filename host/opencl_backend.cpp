@@ -51,9 +51,10 @@ void OpenClBackend::prepare(const EventBatch& events) {
   // read back and its launches waited for): book their device times.
   prof_.harvest();
   try {
-    // The first piece an eighth: the host waits for it before it can start.
+    // The first piece a quarter: the host waits for it before it can start,
+    // and commits it while the device filters the second.
     const std::size_t piece = std::max<std::size_t>(1, options_.filter_piece);
-    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 8));
+    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 4));
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL filter"));
   }

@@ -35,7 +35,7 @@ struct OpenClOptions {
   static constexpr std::size_t kGpuMatchMin = 256;
   std::size_t match_min_events = kAutoMatchMin;
   // The filter of a read chunk runs as pieces of at most this many events
-  // (the first one an eighth of it), each read back on its own
+  // (the first one a quarter of it), each read back on its own
   // (non-blocking): the host commits the first pieces while the device
   // filters the later ones.
   std::size_t filter_piece = 8192;
