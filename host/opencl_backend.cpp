@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "host/verdict.hpp"
 #include "tracker/match.hpp"
@@ -13,6 +14,9 @@ namespace pltrack::opencl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Polls of a filter piece's read before the host blocks on it (wait_filter).
+constexpr int kSpinYields = 2000;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -70,7 +74,14 @@ void OpenClBackend::wait_filter(std::size_t end) {
   if (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
     const auto start = Clock::now();
     while (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
-      batch_.pieces[pieces_ready_].read.wait();
+      const cl::Event& read = batch_.pieces[pieces_ready_].read;
+      // Poll first, yielding the core (a CPU device's thread may be queued
+      // on it), then block: a blocked host thread that the device wakes
+      // waits for a time slice of its own on a loaded machine.
+      for (int k = 0; k < kSpinYields && read.getInfo<CL_EVENT_COMMAND_EXECUTION_STATUS>() > CL_COMPLETE; ++k) {
+        std::this_thread::yield();
+      }
+      read.wait();
       ++pieces_ready_;
     }
     host_wait_s_ += seconds_since(start);
