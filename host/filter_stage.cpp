@@ -9,6 +9,13 @@ namespace pltrack::opencl {
 namespace {
 
 constexpr std::uint32_t kSerialMax = 1024;  // the top scan level is scanned by one work-item
+constexpr Micros kAgeLimit = Micros{1} << 30;  // serial kernels: events within [base, base + 2^30) (filter.cl)
+constexpr cl_uint kOld = 0x80000000u;          // PL_OLD
+
+bool fits_serial(const FilterParams& p) {
+  const auto ok = [](Micros v) { return v >= 0 && v < kAgeLimit; };
+  return ok(p.refractory_same_us) && ok(p.refractory_opposite_us) && ok(p.max_age_us);
+}
 
 std::uint32_t chunks(std::uint32_t n) { return (n + PL_SCAN_CHUNK - 1) / PL_SCAN_CHUNK; }
 
@@ -17,8 +24,8 @@ std::uint32_t chunks(std::uint32_t n) { return (n + PL_SCAN_CHUNK - 1) / PL_SCAN
 FilterLayout default_filter_layout(const cl::Device& device) {
   FilterLayout l;
   if ((device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0) {
-    l.kernels = FilterKernels::Tiles;
-    l.tile_px = 64;
+    l.kernels = FilterKernels::Serial;
+    l.tile_px = 64;  // if Tiles are asked for
   }
   return l;
 }
@@ -37,27 +44,43 @@ FilterStage::FilterStage(const Runtime& rt, const cl::CommandQueue& queue, Senso
   }
   plane_ = static_cast<std::uint32_t>(plane);
   keys_ = 2 * plane_;
+  if (layout_.kernels == FilterKernels::Serial && !fits_serial(params_)) layout_.kernels = FilterKernels::Tiles;
   const cl::Program& prog = rt.program();
   const cl::Device& dev = rt.device();
-  fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+  // Only the kernels of the layout (each costs a little to create: a
+  // backend is made per tracking run).
   fill_i64_ = KernelFn(prog, "pl_fill_i64", dev);
-  histogram_ = KernelFn(prog, "pl_histogram", dev);
-  scan_reduce_ = KernelFn(prog, "pl_scan_reduce", dev);
-  scan_serial_ = KernelFn(prog, "pl_scan_serial", dev);
-  scan_apply_ = KernelFn(prog, "pl_scan_apply", dev);
-  scatter_ = KernelFn(prog, "pl_scatter", dev);
-  sort_ = KernelFn(prog, "pl_sort_segments", dev);
-  verdict_ = KernelFn(prog, "pl_filter_verdict", dev);
-  update_ = KernelFn(prog, "pl_sae_update", dev);
+  if (layout_.kernels != FilterKernels::Serial) {
+    scan_reduce_ = KernelFn(prog, "pl_scan_reduce", dev);
+    scan_serial_ = KernelFn(prog, "pl_scan_serial", dev);
+    scan_apply_ = KernelFn(prog, "pl_scan_apply", dev);
+  }
+  if (layout_.kernels == FilterKernels::Events) {
+    fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+    histogram_ = KernelFn(prog, "pl_histogram", dev);
+    scatter_ = KernelFn(prog, "pl_scatter", dev);
+    sort_ = KernelFn(prog, "pl_sort_segments", dev);
+    verdict_ = KernelFn(prog, "pl_filter_verdict", dev);
+    update_ = KernelFn(prog, "pl_sae_update", dev);
+  }
 
-  sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
   Profiler setup;
-  // Every cell starts at "never".
-  fill_i64_.set_args(sae_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
-  launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  if (layout_.kernels != FilterKernels::Serial) {
+    sae_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_long));
+    // Every cell starts at "never".
+    fill_i64_.set_args(sae_, static_cast<cl_uint>(keys_), static_cast<cl_long>(kNever));
+    launch(queue_, fill_i64_, keys_, Stage::Filter, setup);
+  }
   if (layout_.kernels == FilterKernels::Events) {
     cnt_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
     off_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_uint));
+  } else if (layout_.kernels == FilterKernels::Serial) {
+    serial_ = KernelFn(prog, "pl_filter_serial", dev, 1);
+    rebase_ = KernelFn(prog, "pl_sae32_rebase", dev);
+    fill_u32_ = KernelFn(prog, "pl_fill_u32", dev);
+    sae32_ = cl::Buffer(context_, CL_MEM_READ_WRITE, std::size_t{keys_} * sizeof(cl_int));
+    fill_u32_.set_args(sae32_, static_cast<cl_uint>(keys_), kOld);  // every cell "old": never written
+    launch(queue_, fill_u32_, keys_, Stage::Filter, setup);
   } else {
     const int ts = layout_.tile_px, r = params_.radius;
     tw_ = (sensor.width + ts - 1) / ts;
@@ -147,17 +170,56 @@ void FilterStage::enqueue(const EventBatch& events, DeviceBatch& b, Profiler& pr
   b.pass_ready = cl::Event();
   if (n == 0) return;
   static_assert(sizeof(Micros) == sizeof(cl_long));
-  write_async(queue_, b.t.get(), events.t, 0, n, prof);
-  write_async(queue_, b.x.get(), events.x, 0, n, prof);
-  write_async(queue_, b.y.get(), events.y, 0, n, prof);
-  write_async(queue_, b.p.get(), events.p, 0, n, prof);
+  // Nothing starts before every command of the batch is enqueued: the first
+  // write waits for a user event set at the end. PoCL starts a command as
+  // soon as it is enqueued, and its worker threads then contend with the
+  // host thread for the queue's lock (on a loaded 2-core machine each
+  // contended enqueue cost tens of microseconds to milliseconds off the CPU).
+  cl::UserEvent gate(context_);
+  const std::vector<cl::Event> after{gate};
+  // The events go up in three parts, each just before the first piece that
+  // reads it: the first piece's, the second's, then the rest. The host waits
+  // for the first piece, then commits it while the device filters the
+  // second, which so does not wait behind the copy of the whole chunk.
+  std::size_t uploaded = 0;
+  int part = 0;
   for (std::size_t begin = 0; begin < n;) {
-    const std::size_t end = std::min(n, begin + (begin == 0 ? first_piece : piece));
-    if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
-    else filter_piece_tiles(b, begin, end, prof);
+    const std::size_t end = piece_end(events, begin, begin == 0 ? first_piece : piece);
+    if (end > uploaded) {
+      const std::size_t to = part < 2 ? end : n;
+      const std::size_t count = to - uploaded;
+      write_async(queue_, b.t.get(), events.t, uploaded, count, prof, part == 0 ? &after : nullptr);
+      write_async(queue_, b.x.get(), events.x, uploaded, count, prof);
+      write_async(queue_, b.y.get(), events.y, uploaded, count, prof);
+      write_async(queue_, b.p.get(), events.p, uploaded, count, prof);
+      uploaded = to;
+      ++part;
+    }
+    filter_piece_any(events, b, begin, end, prof);
     begin = end;
   }
+  gate.setStatus(CL_COMPLETE);
+  queue_.flush();
   b.pass_ready = b.pieces.back().read;
+}
+
+// The end of the piece from `begin`: at most `size` events and, for the
+// serial kernels, less than 2^29 us from its first event (so that one move of
+// the base keeps the whole piece within [base, base + 2^30)).
+std::size_t FilterStage::piece_end(const EventBatch& events, std::size_t begin, std::size_t size) const {
+  const std::size_t end = std::min(events.size(), begin + size);
+  if (layout_.kernels != FilterKernels::Serial) return end;
+  const auto first_far = std::lower_bound(events.t.begin() + static_cast<std::ptrdiff_t>(begin),
+                                          events.t.begin() + static_cast<std::ptrdiff_t>(end),
+                                          events.t[begin] + kAgeLimit / 2);
+  return std::max(begin + 1, static_cast<std::size_t>(first_far - events.t.begin()));
+}
+
+void FilterStage::filter_piece_any(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end,
+                                   Profiler& prof) {
+  if (layout_.kernels == FilterKernels::Events) filter_piece(b, begin, end, prof);
+  else if (layout_.kernels == FilterKernels::Serial) filter_piece_serial(events, b, begin, end, prof);
+  else filter_piece_tiles(b, begin, end, prof);
 }
 
 // Pieces run in order on the in-order queue: each sees the surfaces the
@@ -236,8 +298,43 @@ void FilterStage::filter_piece_tiles(DeviceBatch& b, std::size_t begin, std::siz
   read_piece(b, std::move(fp), prof);
 }
 
+// One work-item walks the piece in stream order (kernels/filter.cl,
+// pl_filter_serial), on surfaces relative to base32_: the base moves to the
+// piece's first event when its last one would be 2^30 us or more past it.
+void FilterStage::filter_piece_serial(const EventBatch& events, DeviceBatch& b, std::size_t begin, std::size_t end,
+                                      Profiler& prof) {
+  const Micros t0 = events.t[begin], t1 = events.t[end - 1];
+  if (!based_) {
+    base32_ = t0;
+    based_ = true;
+  } else if (t1 - base32_ >= kAgeLimit) {  // then t0 > base32_: the piece spans less than 2^29 us
+    rebase_.set_args(sae32_, static_cast<cl_uint>(keys_), static_cast<cl_long>(t0 - base32_));
+    launch(queue_, rebase_, keys_, Stage::Filter, prof);
+    base32_ = t0;
+  }
+  FilterPiece fp;
+  fp.begin = begin;
+  fp.end = end;
+  serial_.set_args(b.t.get(), b.x.get(), b.y.get(), b.p.get(), static_cast<cl_uint>(end - begin),
+                   static_cast<cl_uint>(begin), static_cast<cl_uint>(sensor_.width),
+                   static_cast<cl_uint>(sensor_.height), plane_, sae32_, static_cast<cl_long>(base32_),
+                   static_cast<cl_int>(params_.refractory_same_us), static_cast<cl_int>(params_.refractory_opposite_us),
+                   static_cast<cl_int>(params_.max_age_us), static_cast<cl_int>(params_.radius),
+                   static_cast<cl_int>(params_.min_count), b.pass.get());
+  fp.written = launch(queue_, serial_, 1, Stage::Filter, prof);
+  read_piece(b, std::move(fp), prof);
+}
+
 std::vector<Micros> FilterStage::read_surfaces() {
   std::vector<Micros> out(keys_);
+  if (layout_.kernels == FilterKernels::Serial) {
+    std::vector<cl_int> rel(keys_);
+    queue_.enqueueReadBuffer(sae32_, CL_TRUE, 0, rel.size() * sizeof(cl_int), rel.data());
+    for (std::size_t k = 0; k < rel.size(); ++k) {
+      out[k] = rel[k] == static_cast<cl_int>(kOld) ? kNever : base32_ + rel[k];
+    }
+    return out;
+  }
   queue_.enqueueReadBuffer(sae_, CL_TRUE, 0, out.size() * sizeof(Micros), out.data());
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "host/verdict.hpp"
 #include "tracker/match.hpp"
@@ -13,6 +14,9 @@ namespace pltrack::opencl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Polls of a filter piece's read before the host blocks on it (wait_filter).
+constexpr int kSpinYields = 2000;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -51,9 +55,10 @@ void OpenClBackend::prepare(const EventBatch& events) {
   // read back and its launches waited for): book their device times.
   prof_.harvest();
   try {
-    // The first piece an eighth: the host waits for it before it can start.
+    // The first piece a quarter: the host waits for it before it can start,
+    // and commits it while the device filters the second.
     const std::size_t piece = std::max<std::size_t>(1, options_.filter_piece);
-    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 8));
+    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 4));
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL filter"));
   }
@@ -69,7 +74,14 @@ void OpenClBackend::wait_filter(std::size_t end) {
   if (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
     const auto start = Clock::now();
     while (pieces_ready_ < batch_.pieces.size() && batch_.pieces[pieces_ready_].begin < end) {
-      batch_.pieces[pieces_ready_].read.wait();
+      const cl::Event& read = batch_.pieces[pieces_ready_].read;
+      // Poll first, yielding the core (a CPU device's thread may be queued
+      // on it), then block: a blocked host thread that the device wakes
+      // waits for a time slice of its own on a loaded machine.
+      for (int k = 0; k < kSpinYields && read.getInfo<CL_EVENT_COMMAND_EXECUTION_STATUS>() > CL_COMPLETE; ++k) {
+        std::this_thread::yield();
+      }
+      read.wait();
       ++pieces_ready_;
     }
     host_wait_s_ += seconds_since(start);
@@ -319,6 +331,7 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
   return {
       {"opencl_device", runtime_->device_name()},
       {"opencl_device_index", static_cast<std::int64_t>(runtime_->device_index())},
+      {"opencl_compute_units", static_cast<std::int64_t>(runtime_->compute_units())},
       {"kernel_sources", std::string(runtime_->sources_origin())},
       {"kernel_cache", std::string(runtime_->cache_status())},
       {"host_confirmations", c.host_confirmations},
