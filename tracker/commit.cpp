@@ -37,6 +37,7 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   motion_.max_turn_rad = params.motion_max_turn_deg * deg;
   motion_.max_shift_px = params.motion_max_shift_px;
   motion_.min_t = params.motion_min_t;
+  flanks_ = params.centre_correction || params.clutter_max_flank > 0;
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 
@@ -53,10 +54,37 @@ void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
     join_line(v.line, e);
   } else if (v.line_matches >= 2) {
     label(Label::Dropped, -1);  // ambiguous: joins nothing, not stored as unassigned
-  } else if (v.n_clusters > 0) {
-    join_clusters(e, v);
   } else {
-    grow_cluster(e);
+    if (flanks_) note_flank(e);
+    if (v.n_clusters > 0) {
+      join_clusters(e, v);
+    } else {
+      grow_cluster(e);
+    }
+  }
+}
+
+// Extensions centre_correction, clutter_max_flank: an event that matched no
+// line, counted beside every line whose band it misses by at most flank_px
+// (within the line's reach along it), on its side of the line's canonical
+// normal (the normal's sign follows the motion, the canonical one does not).
+// Lines with an ID only, unless the clutter rule also needs the
+// INITIALIZING ones.
+void TrackerCore::note_flank(const Event& e) {
+  const double flank = params_.line_add_distance_px + params_.flank_px;
+  const bool all = params_.clutter_max_flank > 0;
+  for (Line& l : lines_) {
+    if ((l.id < 0 && !all) || !l.geom.matchable) continue;
+    const Point2 m = line_midpoint(l.geom, e.t);
+    const double ex = e.x - m.x, ey = e.y - m.y;
+    const bool flip = l.geom.uy < 0 || (l.geom.uy == 0 && l.geom.ux < 0);
+    const double a = (flip ? -1.0 : 1.0) * (l.geom.ux * ex + l.geom.uy * ey);
+    const double abs_a = a < 0 ? -a : a;
+    if (!(abs_a >= params_.line_add_distance_px && abs_a < flank)) continue;
+    if (!(ex * ex + ey * ey < l.geom.reach * l.geom.reach)) continue;
+    const int side = a < 0 ? 0 : 1;
+    l.flank_n[side] += 1;
+    l.flank_sum[side] += a;
   }
 }
 
@@ -65,6 +93,7 @@ void TrackerCore::join_line(int index, const Event& e) {
   l.events.push_back({e.t, static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y)});
   l.last_event_t = e.t;
   l.dirty = true;
+  if (flanks_) l.own_n += 1;
   label(Label::Line, l.key);
 }
 

@@ -89,6 +89,9 @@ const std::vector<Entry>& entries() {
       {"handover_distance_px", &Params::handover_distance_px, "... position (predicted back to the lost line's last event) within this of its line", kLength, true},
       {"handover_age_us", &Params::handover_age_us, "... a deleted line's ID stays available this long", kTime, true},
       {"handover_stale_us", &Params::handover_stale_us, "... a live line gives its ID once without events this long", kTime, true},
+      {"handover_scene_motion", &Params::handover_scene_motion, "... a deleted line is also carried forward by the scene's common motion (translation and roll of the tracked lines)", kAny, true},
+      {"handover_scene_distance_px", &Params::handover_scene_distance_px, "... the position gate around the carried line, px", kPositive, true},
+      {"handover_scene_age_us", &Params::handover_scene_age_us, "... how long a deleted line's ID stays available that way", kTime, true},
       {"birth_join_distance_px", &Params::birth_join_distance_px, "extension: a promotion this close to an aligned, overlapping line joins it (0: off)", kLength, true},
       {"birth_join_min_dv_px_s", &Params::birth_join_min_dv_px_s, "... only when their speeds across the line differ by this, px/s (0: any)", kLength, true},
       {"motion_rotation", &Params::motion_rotation, "extension: line fits also model the angle's rate (turning lines)", kAny, true},
@@ -100,6 +103,10 @@ const std::vector<Entry>& entries() {
       {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
       {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
       {"bridge_crossings", &Params::bridge_crossings, "extension: the trim of an ACTIVE line bridges the gap where a line with an ID crosses it (both drop the events there)", kAny, true},
+      {"flank_px", &Params::flank_px, "... unmatched events up to this far beyond a line's band count as its flanks (centre_correction, clutter_max_flank)", kPositive, true},
+      {"centre_correction", &Params::centre_correction, "extension: a line with flank events on one side only reports the middle of both edges (wide lines)", kAny, true},
+      {"centre_min_ratio", &Params::centre_min_ratio, "... that side holds at least this many events per event of the line in the check interval", kPositive, true},
+      {"clutter_max_flank", &Params::clutter_max_flank, "extension: an initializing line whose sparser flank held more events per event of its own than this is not activated (0: off)", kLength, true},
   };
   return table;
 }
@@ -207,6 +214,13 @@ Params preset_params(std::string_view name) {
     p.init_min_occupancy = 0.85;
     // Crossings (dense scenes): the trim does not cut a line where another crosses it.
     p.bridge_crossings = true;
+    // Wide lines (ropes): report the middle of the two edges.
+    p.centre_correction = true;
+    // Segments lost while the camera moves on: carry them with the scene.
+    p.handover_scene_motion = true;
+    // Clutter: texture edges lie among texture events, on both sides.
+    p.clutter_max_flank = 0.4;
+    p.handover_scene_age_us = 3000000;
     return p;
   }
   std::string known;

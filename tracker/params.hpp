@@ -78,6 +78,14 @@ struct Params {
   double handover_distance_px = 8.0;
   Micros handover_age_us = 1000000;   // a deleted line's ID stays available this long
   Micros handover_stale_us = 30000;   // a live line is a donor once without events this long
+  // ... and a deleted line is also carried forward from its last event by
+  // the scene's common motion (a translation and a roll about the image
+  // centre fitted at every check to the speeds of the tracked lines): the
+  // new line matches when it lies within the gates of where the lost line
+  // would be now. false: only the new line's own model, predicted back.
+  bool handover_scene_motion = false;
+  double handover_scene_distance_px = 8.0;  // ... the position gate there, px
+  Micros handover_scene_age_us = 1000000;   // ... how long a deleted line's ID stays available that way
   // Duplicates at birth: a promotion that the merge test does not join to
   // a line still joins an aligned ACTIVE or HIBERNATED line whose band (this
   // far from its inferred line, overlapping it) it lies in. 0: off (spec).
@@ -107,6 +115,26 @@ struct Params {
   // line with an ID crosses it count as filled, so a crossing, whose events
   // both lines drop (§4), does not cut the line in two. false: spec.
   bool bridge_crossings = false;
+  // Unmatched events beside a line: a filtered event that matches no line
+  // and lies at most this far beyond a line's band (line_add_distance_px),
+  // within its reach, is counted for that line, by side. Read by the two
+  // rules below (when both are off nothing is counted).
+  double flank_px = 5.0;
+  // Wide lines: the line band holds one edge of a line wider than about
+  // 2 px; the other edge's events match nothing and lie beside it. A line
+  // with an ID whose flank events of a check interval lie on one side only
+  // reports the middle between its events and theirs (the track rows' x, y;
+  // tracking itself is unchanged). false: spec.
+  bool centre_correction = false;
+  // ... only when that side holds at least this many events per event the
+  // line received in the check interval.
+  double centre_min_ratio = 0.3;
+  // Clutter: a line in textured ground has unmatched events on both sides,
+  // a line against the sky (or a wide line, with its other edge on one
+  // side) does not. An INITIALIZING line whose sparser side held more than
+  // this many flank events per event it received during its initialization
+  // is deleted instead of becoming ACTIVE. 0: off.
+  double clutter_max_flank = 0.0;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

@@ -117,12 +117,45 @@ void TrackerCore::compact_clusters() {
 }
 
 void TrackerCore::check(Micros now) {
+  if (params_.id_handover && params_.handover_scene_motion) estimate_scene_motion(now);
   check_clusters(now);
   check_lines(now);
   merge_lines(now);
   assign_ids(now);
   refresh(now);
+  if (flanks_) update_flanks(now);
   emit_tracks(now);
+}
+
+// Extension centre_correction: a line whose flank events of the last check
+// interval lie on one side only, as many as centre_min_ratio of its own
+// events there, holds one edge of a wide line; the other edge is the mean
+// offset of those events, and the line's reported midpoint moves halfway to
+// it (smoothed over checks: half the old shift, half the new). With enough
+// events of its own and no such side, the shift decays by half.
+// Lines without an ID (INITIALIZING) keep counting until their activation
+// (clutter_max_flank reads their counts there).
+void TrackerCore::update_flanks(Micros now) {
+  constexpr double kMinFlank = 10;        // events on the busier side, at least
+  constexpr double kMaxOtherSide = 0.25;  // the other side holds at most this share of them
+  constexpr double kMinOwn = 20;          // events of its own that make a missing side evidence
+  const Micros since = now - params_.check_interval_us;
+  for (Line& l : lines_) {
+    if (l.id < 0) continue;
+    if (params_.centre_correction) {
+      const double own = static_cast<double>(l.events.count_after(since));
+      const int hi = l.flank_n[1] > l.flank_n[0] ? 1 : 0;
+      const double n_hi = l.flank_n[hi], n_lo = l.flank_n[1 - hi];
+      if (n_hi >= kMinFlank && n_hi >= params_.centre_min_ratio * own && n_lo <= kMaxOtherSide * n_hi) {
+        l.centre_shift = 0.5 * l.centre_shift + 0.5 * (0.5 * l.flank_sum[hi] / n_hi);
+      } else if (own >= kMinOwn) {
+        l.centre_shift *= 0.5;
+      }
+    }
+    l.flank_n[0] = l.flank_n[1] = 0;
+    l.flank_sum[0] = l.flank_sum[1] = 0;
+    l.own_n = 0;
+  }
 }
 
 void TrackerCore::check_clusters(Micros now) {
@@ -241,7 +274,11 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
   bool became_active = false;
   if (l.state == LineState::Initializing && now - l.promotion_t >= params_.init_period_us) {
     const BinRun run = connected_run(l, now, params_.init_max_empty_bins, s);
-    if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && run_occupied(run, s)) {
+    // Extension (clutter_max_flank): flank events on both sides of it, over
+    // its initialization, as many as its own: it lies in texture.
+    const bool clear = !(params_.clutter_max_flank > 0) ||
+                       std::min(l.flank_n[0], l.flank_n[1]) <= params_.clutter_max_flank * std::max(l.own_n, 1.0);
+    if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && clear && run_occupied(run, s)) {
       keep_run(l, run, s);
       l.state = LineState::Active;
       became_active = true;
@@ -337,7 +374,9 @@ void TrackerCore::assign_ids(Micros now) {
     }
     return;
   }
-  std::erase_if(lost_, [&](const LostLine& d) { return now - d.lost_t > params_.handover_age_us; });
+  const Micros max_age = params_.handover_scene_motion ? std::max(params_.handover_age_us, params_.handover_scene_age_us)
+                                                      : params_.handover_age_us;
+  std::erase_if(lost_, [&](const LostLine& d) { return now - d.lost_t > max_age; });
   std::vector<bool> taken(lines_.size(), false);  // live donors whose ID moved on: removed below
   bool any_taken = false;
   for (Line& l : lines_) {
@@ -351,6 +390,109 @@ void TrackerCore::assign_ids(Micros now) {
     ++counts_.ids_given;
   }
   if (any_taken) remove_lines(taken);  // their IDs live on in the new lines
+}
+
+// Extension (handover_scene_motion): the image motion common to the tracked
+// lines over the check interval that ends now, as a velocity (vx, vy) and a
+// roll rate w about the image centre: each ACTIVE line with an ID and an
+// event within the interval gives one equation, its speed across itself =
+// u . (v + w J (m - c)) (u its normal, m its midpoint, J the quarter turn),
+// solved by least squares with a small pull towards no motion (motion along
+// parallel lines is not observable; it stays near zero). Fewer than three
+// such lines: unknown (a lost line is not carried across that time).
+void TrackerCore::estimate_scene_motion(Micros now) {
+  constexpr double kRollScale = 100;  // px: w is solved as w * kRollScale, in px/ms like v
+  constexpr double kRidge = 0.5;      // in lines' weight: the pull towards no motion
+  const double cx = (sensor_.width - 1) / 2.0, cy = (sensor_.height - 1) / 2.0;
+  constexpr Micros kSnapWindowUs = 160000;
+  double m[3][3] = {}, r[3] = {};
+  int n = 0;
+  for (Line& l : lines_) {
+    if (l.id < 0 || l.state != LineState::Active || !l.geom.matchable || l.fit.degenerate) continue;
+    if (now - l.last_event_t > params_.check_interval_us || l.fit.length < params_.line_min_length_px) continue;
+    const Point2 p = line_midpoint(l.geom, now);
+    // The line's longest fit of the last one to two windows.
+    if (!l.snap_cur.valid) {
+      l.snap_window_start = now;
+    } else if (now - l.snap_window_start >= kSnapWindowUs) {
+      l.snap_prev = l.snap_cur;
+      l.snap_cur = Line::Snap{};
+      l.snap_window_start = now;
+    }
+    if (!l.snap_cur.valid || l.fit.length >= l.snap_cur.length) l.snap_cur = {p.x, p.y, l.fit.dx, l.fit.dy, l.fit.length, now, true};
+    const double a[3] = {l.geom.ux, l.geom.uy, (l.geom.ux * -(p.y - cy) + l.geom.uy * (p.x - cx)) / kRollScale};
+    const double b = l.geom.ux * l.geom.mvx + l.geom.uy * l.geom.mvy;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) m[i][j] += a[i] * a[j];
+      r[i] += a[i] * b;
+    }
+    ++n;
+  }
+  SceneMotion sm;
+  sm.t = now;
+  if (n >= 3) {
+    for (int i = 0; i < 3; ++i) m[i][i] += kRidge;
+    // Gaussian elimination (the matrix is symmetric positive definite).
+    for (int k = 0; k < 3; ++k) {
+      for (int i = k + 1; i < 3; ++i) {
+        const double f = m[i][k] / m[k][k];
+        for (int j = k; j < 3; ++j) m[i][j] -= f * m[k][j];
+        r[i] -= f * r[k];
+      }
+    }
+    double x[3];
+    for (int i = 2; i >= 0; --i) {
+      double v = r[i];
+      for (int j = i + 1; j < 3; ++j) v -= m[i][j] * x[j];
+      x[i] = v / m[i][i];
+    }
+    sm.vx = x[0];
+    sm.vy = x[1];
+    sm.w = x[2] / kRollScale;
+    sm.known = true;
+  }
+  scene_motion_.push_back(sm);
+  // Kept as far back as a lost line's last fit may lie: a hibernated line
+  // deleted after max_hibernation_us, then available for handover_scene_age_us.
+  const Micros keep_after = now - params_.handover_scene_age_us - params_.max_hibernation_us -
+                           params_.line_deletion_age_us - params_.check_interval_us;
+  std::size_t drop = 0;
+  while (drop < scene_motion_.size() && scene_motion_[drop].t < keep_after) ++drop;
+  if (drop > 0) scene_motion_.erase(scene_motion_.begin(), scene_motion_.begin() + static_cast<std::ptrdiff_t>(drop));
+}
+
+bool TrackerCore::carry_lost(const LostLine& d, Micros now, Point2& at, double& dx, double& dy) const {
+  const double cx = (sensor_.width - 1) / 2.0, cy = (sensor_.height - 1) / 2.0;
+  if (!d.snap.valid) return false;
+  at = {d.snap.x, d.snap.y};
+  dx = d.snap.dx;
+  dy = d.snap.dy;
+  Micros t = d.snap.t;
+  Micros prev = 0;
+  bool first = true;
+  for (const SceneMotion& sm : scene_motion_) {
+    const Micros from = first ? sm.t - params_.check_interval_us : prev;
+    if (first && from > t) return false;  // the history does not reach back to the last event
+    first = false;
+    prev = sm.t;
+    const Micros a = std::max(t, from), b = std::min(sm.t, now);
+    if (b <= a) continue;
+    if (!sm.known) return false;
+    const double dt = static_cast<double>(b - a) / 1000.0;
+    // A rotation by w dt written with + - * / only (the Cayley form: angle
+    // 2 atan(w dt / 2), within (w dt)^3 / 12 of it), so every platform
+    // rounds it alike.
+    const double h = sm.w * dt / 2, q = 1 + h * h;
+    const double c = (1 - h * h) / q, s = 2 * h / q;
+    const double rx = at.x - cx, ry = at.y - cy;
+    at.x = cx + c * rx - s * ry + sm.vx * dt;
+    at.y = cy + s * rx + c * ry + sm.vy * dt;
+    const double ndx = c * dx - s * dy, ndy = s * dx + c * dy;
+    dx = ndx;
+    dy = ndy;
+    t = b;
+  }
+  return t == now;
 }
 
 void TrackerCore::remember_lost(const Line& l, Micros now) {
@@ -368,6 +510,8 @@ void TrackerCore::remember_lost(const Line& l, Micros now) {
   d.length = l.fit.length;
   d.last_event_t = l.last_event_t;
   d.lost_t = now;
+  const bool prev_longer = l.snap_prev.valid && (!l.snap_cur.valid || l.snap_prev.length > l.snap_cur.length);
+  d.snap = prev_longer ? l.snap_prev : l.snap_cur;
   lost_.push_back(d);
 }
 
@@ -381,14 +525,16 @@ void TrackerCore::remember_lost(const Line& l, Micros now) {
 // wins (ties: the lower ID). A live candidate whose ID moves on is deleted.
 std::int64_t TrackerCore::take_handover_id(const Line& fresh, Micros now, std::vector<bool>& taken) {
   if (fresh.fit.degenerate) return -1;
-  double best = params_.handover_distance_px;
+  // Distances are compared in units of their gate (the scene-carried
+  // position has a gate of its own); ties go to the lower ID.
+  double best = 1.0;
   std::int64_t best_id = -1;
   std::ptrdiff_t best_live = -1, best_lost = -1;
   const auto consider = [&](std::int64_t id, const Point2& at, double dx, double dy, double ux, double uy, double length,
-                            Micros t_ref) {
+                            Micros t_ref, double gate) {
     if (!directions_within(fresh.fit.dx, fresh.fit.dy, dx, dy, cos_handover_)) return false;
     const Point2 m = line_midpoint(fresh.geom, t_ref);
-    const double across = std::fabs(ux * (m.x - at.x) + uy * (m.y - at.y));
+    const double across = std::fabs(ux * (m.x - at.x) + uy * (m.y - at.y)) / gate;
     const double along = std::fabs(dx * (m.x - at.x) + dy * (m.y - at.y));
     if (along > (length + fresh.fit.length) / 2 + params_.line_reach_px) return false;
     if (across < best || (across == best && best_id >= 0 && id < best_id)) {
@@ -404,14 +550,24 @@ std::int64_t TrackerCore::take_handover_id(const Line& fresh, Micros now, std::v
     if (now - d.last_event_t < params_.handover_stale_us) continue;
     const LineGeom moving = make_line_geom(d.fit, LineState::Active, d.events.origin(), params_);
     if (consider(d.id, line_midpoint(moving, d.last_event_t), d.fit.dx, d.fit.dy, moving.ux, moving.uy, d.fit.length,
-                 d.last_event_t)) {
+                 d.last_event_t, params_.handover_distance_px)) {
       best_live = static_cast<std::ptrdiff_t>(i);
       best_lost = -1;
     }
   }
   for (std::size_t k = 0; k < lost_.size(); ++k) {
     const LostLine& d = lost_[k];
-    if (consider(d.id, d.at, d.dx, d.dy, d.ux, d.uy, d.length, d.last_event_t)) {
+    bool better = now - d.lost_t <= params_.handover_age_us &&
+                  consider(d.id, d.at, d.dx, d.dy, d.ux, d.uy, d.length, d.last_event_t, params_.handover_distance_px);
+    if (params_.handover_scene_motion && now - d.lost_t <= params_.handover_scene_age_us) {
+      // Also where the scene's motion has carried it by now.
+      Point2 at;
+      double dx = 0, dy = 0;
+      if (carry_lost(d, now, at, dx, dy) && consider(d.id, at, dx, dy, -dy, dx, d.snap.length, now, params_.handover_scene_distance_px)) {
+        better = true;
+      }
+    }
+    if (better) {
       best_lost = static_cast<std::ptrdiff_t>(k);
       best_live = -1;
     }
@@ -429,7 +585,12 @@ void TrackerCore::emit_tracks(Micros now) {
     r.t = now;
     r.id = l.id;
     r.state = l.state;
-    const Point2 m = line_midpoint(l.geom, now);
+    Point2 m = line_midpoint(l.geom, now);
+    if (l.centre_shift != 0) {  // centre_correction: along the canonical normal
+      const double sign = (l.geom.uy < 0 || (l.geom.uy == 0 && l.geom.ux < 0)) ? -1.0 : 1.0;
+      m.x += l.centre_shift * sign * l.geom.ux;
+      m.y += l.centre_shift * sign * l.geom.uy;
+    }
     r.x = m.x;
     r.y = m.y;
     double theta = std::atan2(l.fit.dy, l.fit.dx);

@@ -108,6 +108,8 @@ class TrackerCore {
   void join_clusters(const Event& e, const MatchVerdict& v);
   void try_promotion(int cluster_index, Micros t);
   void grow_cluster(const Event& e);
+  void note_flank(const Event& e);
+  void update_flanks(Micros now);
 
   void run_tick(Micros t);
   void refresh(Micros now);
@@ -148,6 +150,7 @@ class TrackerCore {
   MergeRule merge_rule_;
   int trim_max_empty_;
   MotionModel motion_;
+  bool flanks_ = false;  // centre_correction or clutter_max_flank: count flank events
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;
@@ -162,8 +165,23 @@ class TrackerCore {
     double length = 0;
     Micros last_event_t = 0;
     Micros lost_t = 0;
+    Line::Snap snap;  // handover_scene_motion: what is carried by the scene's motion
   };
   std::vector<LostLine> lost_;
+  // The scene's common motion (handover_scene_motion), estimated at every
+  // check tick for the interval that ends there: image velocity
+  // (vx, vy) px/ms and roll rate w rad/ms about the image centre.
+  struct SceneMotion {
+    Micros t = 0;  // the check tick; the estimate holds for (previous tick, t]
+    double vx = 0, vy = 0, w = 0;
+    bool known = false;  // enough tracked lines to tell
+  };
+  std::vector<SceneMotion> scene_motion_;  // oldest first, as far back as a lost line may need
+  void estimate_scene_motion(Micros now);
+  // A lost line carried from its last event to `now` by the scene motion.
+  // false when the motion is not known over the whole time (too few
+  // tracked lines at some check in between: a pause, or before the history).
+  bool carry_lost(const LostLine& d, Micros now, Point2& at, double& dx, double& dy) const;
   double cos_handover_ = 1;
   Surface unassigned_;
   std::int64_t next_line_key_ = 0;

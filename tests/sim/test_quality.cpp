@@ -147,7 +147,7 @@ TEST_F(PresetQuality, RopeYawKeepsOneIdThroughTheTurnsWithTheRobustPreset) {
   const auto [paper, robust] = run_presets("rope-yaw", 7, 4.0);
   EXPECT_GT(paper.ids_per_true_line, 3.0) << paper.json({});
   EXPECT_GT(paper.spurious_fraction, 0.2);
-  expect_robust_bounds(robust, /*position=*/false);
+  expect_robust_bounds(robust);
 }
 
 // Under a 60 deg/s camera roll the plane fit (a fixed direction) lets the
@@ -163,12 +163,26 @@ TEST_F(PresetQuality, FastTurnKeepsEachLineWholeWithTheRobustPreset) {
 }
 
 // Texture that lines up by chance (a chain of blobs) no longer becomes a
-// track: the robust preset's occupancy rule at initialization.
+// track: the robust preset's occupancy rule at initialization (measured
+// with the flank rule off, which removes most of these too).
 TEST_F(PresetQuality, TextureBlobsBecomeFewerTracksWithTheOccupancyRule) {
-  const Quality robust = run("texture-clutter", 8, 5.0, "robust");
-  const Quality without = run("texture-clutter", 8, 5.0, "robust", {{"init_min_occupancy", "0"}});
+  const Quality robust = run("texture-clutter", 8, 5.0, "robust", {{"clutter_max_flank", "0"}});
+  const Quality without =
+      run("texture-clutter", 8, 5.0, "robust", {{"clutter_max_flank", "0"}, {"init_min_occupancy", "0"}});
   EXPECT_GE(robust.coverage, 0.9) << robust.json({});
   EXPECT_LT(robust.spurious_fraction, 0.5 * without.spurious_fraction) << without.json({});
+}
+
+// Continuous texture edges (which the occupancy rule keeps) lie among
+// texture events on both sides; a line against the sky does not: the flank
+// rule at initialization.
+TEST_F(PresetQuality, TextureEdgesBecomeFewerTracksWithTheFlankRule) {
+  const Quality robust = run("texture-clutter", 8, 5.0, "robust");
+  const Quality without = run("texture-clutter", 8, 5.0, "robust", {{"clutter_max_flank", "0"}});
+  EXPECT_GE(robust.coverage, 0.9) << robust.json({});
+  EXPECT_LE(robust.spurious_fraction, 0.05);
+  EXPECT_GT(without.spurious_fraction, 0.1) << without.json({});
+  EXPECT_LT(robust.spurious_fraction, 0.5 * without.spurious_fraction);
 }
 
 // Crossing segments drop each other's events (§4); the spec's trim then
@@ -177,6 +191,31 @@ TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWhenCrossingsAreBridged) {
   const Quality robust = run("dense-64", 7, 3.0, "robust");
   const Quality without = run("dense-64", 7, 3.0, "robust", {{"bridge_crossings", "false"}});
   EXPECT_GT(robust.coverage, without.coverage + 0.02) << robust.json({}) << without.json({});
+  EXPECT_LE(robust.spurious_fraction, 0.05);
+}
+
+// The rope is 3 px wide: the 1.8 px line band holds one of its edges, and
+// the track lay 1.2-1.3 px off the rope's centre line. The centre
+// correction reports the middle between the line's events and the other
+// edge's unmatched events beside it.
+TEST_F(PresetQuality, RopeYawIsReportedAtItsCentreWithTheCentreCorrection) {
+  const Quality robust = run("rope-yaw", 7, 4.0, "robust");
+  const Quality without = run("rope-yaw", 7, 4.0, "robust", {{"centre_correction", "false"}});
+  expect_robust_bounds(robust);
+  EXPECT_LE(robust.position_rmse_px, 0.6);
+  EXPECT_GT(without.position_rmse_px, 1.1) << without.json({});
+}
+
+// A dense-64 segment lost for up to a few seconds while the camera wanders
+// on (it shrinks below the minimum length, starves, or its line slides onto
+// a neighbour) comes back with a new ID unless the hand-over knows where the
+// scene's motion has carried it.
+TEST_F(PresetQuality, DenseSegmentsKeepTheirIdsThroughTheScenesMotion) {
+  const Quality robust = run("dense-64", 7, 3.0, "robust");
+  const Quality without = run("dense-64", 7, 3.0, "robust", {{"handover_scene_motion", "false"}});
+  EXPECT_LE(robust.ids_per_true_line, 1.3) << robust.json({});
+  EXPECT_GT(without.ids_per_true_line, robust.ids_per_true_line + 0.15) << without.json({});
+  EXPECT_GE(robust.coverage, without.coverage - 0.01);
   EXPECT_LE(robust.spurious_fraction, 0.05);
 }
 

@@ -100,8 +100,9 @@ TEST(Params, PaperPresetIsTheSpecAndRobustChangesOnlyWhatItDocuments) {
   }
   // docs/algorithm.md, "Presets", lists exactly these.
   EXPECT_EQ(differ,
-            "neighbourhood_max_age_us id_handover birth_join_distance_px birth_join_min_dv_px_s motion_rotation "
-            "motion_acceleration motion_min_t init_min_occupancy bridge_crossings ");
+            "neighbourhood_max_age_us id_handover handover_scene_motion handover_scene_age_us birth_join_distance_px "
+            "birth_join_min_dv_px_s motion_rotation motion_acceleration motion_min_t init_min_occupancy bridge_crossings "
+            "centre_correction clutter_max_flank ");
   EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
 }
 
@@ -138,7 +139,8 @@ TEST(Params, EveryParameterIsRangeChecked) {
   for (const ParamInfo& i : list_params(defaults)) {
     if (i.name != "hibernation" && i.name != "flush_final_check" && i.name != "output_initializing" &&
         i.name != "id_handover" && i.name != "motion_rotation" && i.name != "motion_acceleration" &&
-        i.name != "bridge_crossings") {  // the switches: true or false
+        i.name != "bridge_crossings" && i.name != "handover_scene_motion" &&
+        i.name != "centre_correction") {  // the switches: true or false
       EXPECT_FALSE(i.range.empty()) << i.name << " has no range";
     }
   }
