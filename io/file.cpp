@@ -115,10 +115,23 @@ void InputFile::seek(std::uint64_t offset) {
   offset_ = offset;
 }
 
+bool is_special_file(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  return !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+         !std::filesystem::is_directory(st);
+}
+
 AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {  // standard output: nothing to rename, nothing to remove
     to_stdout_ = true;
     f_ = stdout;
+    return;
+  }
+  if (is_special_file(path_)) {  // /dev/null, a FIFO: written in place, never replaced
+    direct_ = true;
+    f_ = std::fopen(path_.c_str(), "wb");
+    if (!f_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
     return;
   }
   // Missing folders of an output are created, so "--tracks out/run1/t.csv" works as it reads.
@@ -141,7 +154,7 @@ AtomicOutputFile::~AtomicOutputFile() {
   }
   if (!committed_) {
     if (f_) std::fclose(f_);
-    std::remove(tmp_path_.c_str());
+    if (!direct_) std::remove(tmp_path_.c_str());
   }
 }
 
@@ -161,6 +174,10 @@ void AtomicOutputFile::commit() {
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
   if (!ok || !closed) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     throw std::runtime_error(path_ + ": cannot rename temporary file: " + std::strerror(errno));
   }

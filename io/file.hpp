@@ -52,10 +52,18 @@ class InputFile {
   bool stream_ = false;
 };
 
+// Whether `path` names something that exists and is not a regular file (a
+// device such as /dev/null, a FIFO, a socket; symbolic links followed).
+// Outputs go to such a target directly: a temporary file renamed onto it
+// would replace the device itself (as root, `--summary /dev/null` replaced
+// /dev/null by a regular file), and there is no earlier content to keep.
+bool is_special_file(const std::string& path);
+
 // Writes to "<path>.tmp-<pid>" and renames onto <path> in commit(), so an
 // error half way leaves any earlier file at <path> untouched. Without
 // commit() the temporary file is removed. Missing parent folders are
-// created. The path "-" is standard output (written as it comes).
+// created. The path "-" is standard output (written as it comes); a device,
+// FIFO or socket (is_special_file) is written directly.
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path);
@@ -74,6 +82,7 @@ class AtomicOutputFile {
   std::FILE* f_ = nullptr;
   bool committed_ = false;
   bool to_stdout_ = false;
+  bool direct_ = false;  // a special file, written in place
 };
 
 // Writes a whole small file atomically.

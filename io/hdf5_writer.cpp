@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/file.hpp"
 #include "io/hdf5_format.hpp"
 #include "io/hdf5_util.hpp"
 
@@ -23,6 +24,9 @@ class Hdf5Writer final : public EventWriter {
  public:
   Hdf5Writer(const std::string& path, SensorSize sensor)
       : path_(path), tmp_path_(path + ".tmp-" + std::to_string(::getpid())), sensor_(sensor) {
+    // HDF5 needs a file it can seek in, and the temporary file renamed onto a
+    // device would replace the device (io::is_special_file).
+    if (is_special_file(path)) throw std::runtime_error(path + ": an HDF5 file cannot be written to a device or pipe");
     if (sensor.width < 1 || sensor.height < 1 || sensor.width > kHdf5MaxSide || sensor.height > kHdf5MaxSide) {
       throw std::runtime_error(path + ": sensor " + std::to_string(sensor.width) + "x" + std::to_string(sensor.height) +
                                " does not fit 16-bit coordinates");

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "io/file.hpp"
 #include "render/sinks.hpp"
 
 namespace pltrack::render {
@@ -23,7 +24,10 @@ std::string shell_quote(const std::string& s) {
 class Mp4Sink final : public FrameSink {
  public:
   Mp4Sink(std::string path, double fps)
-      : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())), fps_(fps) {}
+      : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())), fps_(fps) {
+    // The temporary file renamed onto a device would replace the device (io::is_special_file).
+    if (io::is_special_file(path_)) throw std::runtime_error(path_ + ": a video cannot be written to a device or pipe");
+  }
   ~Mp4Sink() override {
     if (pipe_) {
       pclose(pipe_);

@@ -144,6 +144,21 @@ TEST(Stdin, BagTopicsThroughTheCli) {
 }
 
 // Bad input on a pipe: an error naming stdin and the byte, non-zero exit.
+// An output path that is a FIFO (or a device such as /dev/null) is written
+// in place: a temporary file renamed onto it would replace it (as root,
+// `--summary /dev/null` once replaced /dev/null by a regular file).
+TEST(SpecialOutputs, FifoIsWrittenInPlaceNotReplaced) {
+  TempDir d;
+  const std::string fifo = d.file("summary.fifo"), got = d.file("got.json");
+  const ShellRun r = sh(d, "set -e; \"$P\" simulate powerline-flight --duration 0.3 --out " + q(d.file("in.bin")) +
+                               " --quiet; mkfifo " + q(fifo) + "; timeout 20 cat " + q(fifo) + " > " + q(got) +
+                               " & \"$P\" track " + q(d.file("in.bin")) + " --quiet --summary " + q(fifo) +
+                               "; wait; test -p " + q(fifo));
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(read_bytes(got).find("\"events\":"), std::string::npos) << "the summary did not come through the FIFO";
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo)) << "the FIFO was replaced";
+}
+
 TEST(Stdin, BadInputNamesStdinAndTheByte) {
   TempDir d;
   write_bytes(d.file("bad.raw"), std::string("% evt 3.0\n% geometry 10x10\n") + std::string("\x01\x90", 2));
