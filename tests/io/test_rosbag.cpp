@@ -51,6 +51,7 @@ class Compressions : public ::testing::TestWithParam<const char*> {};
 // A real DAVIS240C recording (text) through a bag gives its events exactly:
 // the README's figures, and every time, coordinate and polarity.
 TEST_P(Compressions, DvsBagOfARealRecordingGivesItsEvents) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
   TempDir d;
   io::ReaderOptions davis;
   davis.sensor = SensorSize{240, 180};
@@ -68,6 +69,7 @@ TEST_P(Compressions, DvsBagOfARealRecordingGivesItsEvents) {
 // A Prophesee Gen4.1 EVT 3.0 recording, split into EventPacket messages
 // (the word stream continues across packets), gives the RAW file's events.
 TEST_P(Compressions, EventPacketBagOfARealRecordingGivesItsEvents) {
+  PLTRACK_REQUIRE_DATA("gen4_street_evt3.raw");
   TempDir d;
   const ReadResult raw = read_all(data_file("gen4_street_evt3.raw"));
   write_bytes(d.file("a.bag"), evt3_bag(data_file("gen4_street_evt3.raw"), {1280, 720}, GetParam(), 4094));

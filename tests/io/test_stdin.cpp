@@ -55,6 +55,10 @@ struct Input {
 
 // Every reader, from a pipe: the same tracks, labels and summary as from the file.
 TEST(Stdin, TrackFromAPipeGivesTheFilesBytes) {
+  for (const char* f : {"ecd/slider_depth.txt", "davis346_apriltag.txt", "gen4_street_evt3.raw", "vga_evt2.raw",
+                        "davis346_road.aedat4"}) {
+    PLTRACK_REQUIRE_DATA(f);
+  }
   TempDir d;
   // A bag of a real recording (see test_rosbag.cpp), and the pltrack binary format.
   io::ReaderOptions davis;
@@ -100,6 +104,7 @@ TEST(Stdin, TrackFromAPipeGivesTheFilesBytes) {
 }
 
 TEST(Stdin, InfoReadsAPipe) {
+  PLTRACK_REQUIRE_DATA("gen4_street_evt3.raw");
   TempDir d;
   const ShellRun r = sh(d, "cat " + q(data_file("gen4_street_evt3.raw")) + " | \"$P\" info -");
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -177,6 +182,7 @@ TEST(Stdin, BadInputNamesStdinAndTheByte) {
 // Rows come out while the pipe is still open: the first row is written
 // before the second half of the recording is sent (5 s later).
 TEST(Stdin, TracksToStdoutComeWhileInputStillArrives) {
+  PLTRACK_REQUIRE_DATA("davis346_apriltag.txt");
   TempDir d;
   const std::string all = read_bytes(data_file("davis346_apriltag.txt"));
   const std::size_t half = all.find('\n', all.size() / 2) + 1;
