@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "reference/reference_backend.hpp"
+#include "tracker/passed_events.hpp"
 
 namespace pltrack {
 namespace {
@@ -301,38 +302,10 @@ MatchVerdict MatchIndex::match(const TrackerCore& core, const Event& e, std::vec
 
 void MatchIndex::commit(const EventBatch& events, std::size_t begin, std::size_t end, const std::uint8_t* pass,
                         TrackerCore& core, std::vector<int>& matches) {
-  // A third or more of the events fail the filter in no pattern a branch
-  // predictor learns, so the loop does not branch on the verdict: the
-  // passed events are listed first (without a branch), and the rejected
-  // ones between them are committed as runs. In pieces, so that the list
-  // stays small (and its indices 32-bit).
-  constexpr std::size_t kPiece = std::size_t{1} << 16;
-  passed_.resize(std::min(kPiece, end - begin));
-  std::uint32_t* listed = passed_.data();
-  // Without labels, the rejected runs are summed and committed at the end.
-  const bool in_order = core.labels_wanted();
-  std::size_t next = begin;  // the first event not committed yet
-  std::uint64_t rejected = 0;  // not committed yet (without labels)
-  for (std::size_t from = begin; from < end; from += kPiece) {
-    const std::size_t n = std::min(kPiece, end - from);
-    std::size_t count = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      listed[count] = static_cast<std::uint32_t>(k);
-      count += pass[from - begin + k] != 0;
-    }
-    for (std::size_t j = 0; j < count; ++j) {
-      const std::size_t i = from + listed[j];
-      if (in_order) {
-        core.commit_rejected_run(i - next);
-      } else {
-        rejected += i - next;
-      }
-      const Event e = events[i];
-      core.commit_filtered(e, match(core, e, matches));
-      next = i + 1;
-    }
-  }
-  core.commit_rejected_run(rejected + (end - next));
+  for_each_passed(pass, begin, end, core, passed_, [&](std::size_t i) {
+    const Event e = events[i];
+    core.commit_filtered(e, match(core, e, matches));
+  });
 }
 
 }  // namespace pltrack

@@ -84,7 +84,7 @@ class MatchIndex {
   std::vector<ClusterGeom> cluster_geom_;
   std::vector<Band> cluster_band_;  // |k . (e - c)| < cluster_add_distance only inside it
   std::vector<int> candidates_;     // scratch of match(): the cell's objects whose band holds the event
-  std::vector<std::uint32_t> passed_;  // scratch of commit(): the microbatch's passed events
+  std::vector<std::uint32_t> passed_;  // scratch of commit() (for_each_passed)
   Layer lines_, clusters_;
   std::uint64_t indexed_queries_ = 0;
 };

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "tbb/handoff.hpp"
+#include "tracker/passed_events.hpp"
 
 namespace pltrack {
 namespace {
@@ -210,29 +211,8 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
 }
 
 void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core) {
-  const std::vector<std::uint8_t>& pass = *pass_;
   std::size_t ready = by_worker ? c.ready.load(std::memory_order_acquire) : 0;
-  // The passed events listed without a branch on the verdict (it follows no
-  // pattern a predictor learns), the rejected ones between them committed
-  // as runs: as MatchIndex::commit does.
-  passed_.resize(c.end - c.begin);
-  std::size_t count = 0;
-  for (std::size_t i = c.begin; i < c.end; ++i) {
-    passed_[count] = i;
-    count += pass[i] != 0;
-  }
-  // Without labels, the rejected runs are summed and committed at the end.
-  const bool in_order = core.labels_wanted();
-  std::size_t next = c.begin;  // the first event not committed yet
-  std::uint64_t rejected = 0;  // not committed yet (without labels)
-  for (std::size_t j = 0; j < count; ++j) {
-    const std::size_t i = passed_[j];
-    if (in_order) {
-      core.commit_rejected_run(i - next);
-    } else {
-      rejected += i - next;
-    }
-    next = i + 1;
+  for_each_passed(pass_->data() + c.begin, c.begin, c.end, core, passed_, [&](std::size_t i) {
     const Event e = ev[i];
     const std::size_t k = i - c.begin;
     if (by_worker && k >= ready) ready = c.ready.load(std::memory_order_acquire);
@@ -252,11 +232,10 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
       v.line_matches = 1;
       v.line = sv->line;
       core.commit_filtered(e, v);
-      continue;
+      return;
     }
     core.commit_filtered(e, complete(core, e, *sv));
-  }
-  core.commit_rejected_run(rejected + (c.end - next));
+  });
 }
 
 void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {

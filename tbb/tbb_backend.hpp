@@ -117,7 +117,7 @@ class TbbBackend final : public Backend {
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
   std::vector<std::unique_ptr<Chunk>> chunks_;
   std::vector<int> cluster_list_, overflow_list_;
-  std::vector<std::size_t> passed_;  // commit_chunk's scratch: the chunk's passed events
+  std::vector<std::uint32_t> passed_;  // commit_chunk's scratch (for_each_passed)
   // Objects created since the grid was built, listed by the cells of their
   // regions in ascending index order: complete() tests those of the event's
   // cell only (the committer's cost no longer grows with every new object).

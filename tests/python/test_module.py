@@ -264,8 +264,9 @@ class Track(Tmp):
     def test_other_threads_run_while_tracking(self):
         # With the GIL held for the whole run the main thread would stall
         # for as long as the run takes; released, it only waits a switch
-        # interval at a time.
-        stream = simulated(self.dir, "10")
+        # interval at a time. 40 s of flight: the run must take well over
+        # 0.1 s also on a fast machine (a 10 s flight tracks in ~0.07 s now).
+        stream = simulated(self.dir, "40")
         span = {}
 
         def run():

@@ -217,28 +217,6 @@ TEST(MatchIndex, SameVerdictsOnRandomStates) {
   EXPECT_GT(matched_clusters, queries / 200);
 }
 
-// The commit loop the reference had before MatchIndex::commit: event by
-// event, commit_rejected for each event the filter rejects.
-class PerEventBackend final : public Backend {
- public:
-  PerEventBackend(SensorSize sensor, const Params& params) : filter_(sensor, params) {}
-  std::string name() const override { return "per-event"; }
-  void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override {
-    for (std::size_t i = begin; i < end; ++i) {
-      const Event e = events[i];
-      if (!filter_.process(e)) {
-        core.commit_rejected(e);
-        continue;
-      }
-      core.commit_filtered(e, match_event(core, e, clusters_));
-    }
-  }
-
- private:
-  SaeFilter filter_;
-  std::vector<int> clusters_;
-};
-
 struct Labels final : public TrackerObserver {
   void on_label(std::uint64_t index, Label label, std::int64_t object) override {
     text += std::to_string(index) + ',' + label_name(label) + ',' + std::to_string(object) + '\n';
@@ -275,7 +253,8 @@ TEST(MatchIndex, CommitOfRejectedRunsEqualsTheEventByEventLoop) {
   for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{4096}, std::size_t{1} << 20}) {
     const std::string what = "batch " + std::to_string(batch);
     Labels want_labels, got_labels;
-    Tracker want(sensor, p, std::make_unique<PerEventBackend>(sensor, p), &want_labels, batch);
+    // ComparingBackend commits event by event (commit_rejected per rejected event).
+    Tracker want(sensor, p, std::make_unique<ComparingBackend>(sensor, p), &want_labels, batch);
     Tracker got(sensor, p, std::make_unique<ReferenceBackend>(sensor, p), &got_labels, batch);
     Tracker quiet(sensor, p, std::make_unique<ReferenceBackend>(sensor, p), nullptr, batch);
     for (Tracker* t : {&want, &got, &quiet}) {
