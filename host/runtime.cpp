@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "host/program_cache.hpp"
 
@@ -42,6 +44,29 @@ ResolvedRuntimeOptions resolve_runtime_options(const RuntimeOptions& options) {
   return r;
 }
 
+namespace {
+
+// A sub-device is never released. With PoCL 3.1 (Debian 12) the pthread
+// device's worker threads still reach a released sub-device when they take
+// the next commands, of any context: the process crashed in
+// POclReleaseEvent on a worker thread in 2 to 9 runs of 40 of
+// OpenClIdentity.EveryComputeUnitCountGivesTheReferenceBytes on a loaded
+// 2-core machine, right after the test's sub-device runtime was destroyed
+// (in 0 of 60 with the sub-devices kept; finishing the queues before the
+// release did not help). So each one
+// keeps an extra reference here for the life of the process: a few hundred
+// bytes per Runtime made with compute_units. The list is never destroyed,
+// so nothing is released at exit either, and it stays reachable (no leak
+// report under LeakSanitizer).
+void keep_for_process(const cl::Device& sub) {
+  static std::mutex m;
+  static auto* const kept = new std::vector<cl_device_id>();
+  const std::lock_guard<std::mutex> lock(m);
+  if (clRetainDevice(sub()) == CL_SUCCESS) kept->push_back(sub());
+}
+
+}  // namespace
+
 cl::Device partition_device(const cl::Device& device, int compute_units) {
   const cl_uint units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
   if (compute_units < 1 || static_cast<cl_uint>(compute_units) > units) {
@@ -72,6 +97,7 @@ cl::Device partition_device(const cl::Device& device, int compute_units) {
     throw std::runtime_error(describe(e, "a sub-device of " + std::to_string(compute_units) + " compute units"));
   }
   if (subs.empty()) throw std::runtime_error("OpenCL: no sub-device of " + std::to_string(compute_units) + " compute units");
+  for (const cl::Device& d : subs) keep_for_process(d);
   return subs.front();
 }
 
