@@ -1,12 +1,11 @@
 #include "tbb/tbb_backend.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/info.h>
-#include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -26,10 +25,14 @@ int resolve_threads(int requested) {
 // stream order through `ready` (release), so the committer can use the
 // prefix that is done and match the rest itself instead of waiting for a
 // thread the OS may have descheduled; `overtaken` then tells the worker to stop.
+// The verdicts are packed into 4 bytes each (VerdictCode): the committer
+// reads them from the other core's cache, and with the 36-byte SnapVerdict
+// those transfers cost about as much as matching the events itself did.
 struct TbbBackend::Chunk {
   std::size_t begin = 0, end = 0;
-  std::vector<SnapVerdict> verdicts;  // by event, valid for passed events below `ready`
+  std::vector<std::int32_t> codes;  // by event, valid for passed events below `ready`
   std::atomic<bool> claimed{false};
+  bool claim() { return !claimed.exchange(true, std::memory_order_relaxed); }
   std::atomic<bool> overtaken{false};
   std::atomic<std::size_t> ready{0};  // verdicts [0, ready) are written
 };
@@ -38,6 +41,48 @@ namespace {
 
 // Events between two publications of a worker's progress.
 constexpr std::size_t kPublishEvery = 64;
+
+// Events filtered ahead between two looks for a window to help (about 10 us).
+constexpr std::size_t kFilterSlice = 1024;
+
+// A SnapVerdict in 4 bytes, for what nearly every event gets: one line
+// (its index, >= 0), nothing, two or more lines, or one cluster. Several
+// clusters are not packed: the committer matches such an event again.
+namespace VerdictCode {
+constexpr std::int32_t kNothing = -1;
+constexpr std::int32_t kLines = -2;        // two or more lines: dropped
+constexpr std::int32_t kFirstCluster = -3;  // -3 - j: cluster j alone
+constexpr std::int32_t kRematch = std::numeric_limits<std::int32_t>::min();
+
+std::int32_t pack(const SnapVerdict& v) {
+  if (v.line_matches == 1) return v.line;
+  if (v.line_matches >= 2) return kLines;
+  if (v.n_clusters == 0) return kNothing;
+  if (v.n_clusters == 1 && v.clusters[0] <= std::numeric_limits<std::int32_t>::max() + kFirstCluster) {
+    return kFirstCluster - v.clusters[0];
+  }
+  return kRematch;
+}
+
+// false for kRematch.
+bool unpack(std::int32_t code, SnapVerdict& v) {
+  v.line = -1;
+  v.line_matches = 0;
+  v.n_clusters = 0;
+  if (code >= 0) {
+    v.line = code;
+    v.line_matches = 1;
+  } else if (code == kLines) {
+    v.line_matches = 2;
+  } else if (code <= kFirstCluster && code != kRematch) {
+    v.clusters[0] = kFirstCluster - code;
+    v.n_clusters = 1;
+  } else if (code != kNothing) {
+    return false;
+  }
+  return true;
+}
+}  // namespace VerdictCode
 
 }  // namespace
 
@@ -80,7 +125,11 @@ void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t
   if (sae_) {  // one pass on this thread (in the pipeline: a stage of its own)
     const std::size_t n = events.size();
     pass.resize(n);
-    for (std::size_t i = 0; i < n; ++i) pass[i] = sae_->process(events[i]) ? 1 : 0;
+    for (std::size_t from = 0; from < n; from += kFilterSlice) {
+      const std::size_t to = std::min(n, from + kFilterSlice);
+      for (std::size_t i = from; i < to; ++i) pass[i] = sae_->process(events[i]) ? 1 : 0;
+      help_open_window();
+    }
     return;
   }
   const auto run = [&] {  // may run on another thread of the arena
@@ -93,24 +142,74 @@ void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t
   handoff::joined();
 }
 
-void TbbBackend::Loop::run(std::size_t n, const Body& body) {
-  // Isolated: a thread waiting here takes only these iterations, never
-  // another pipeline stage's work, which would hold up the ticks.
-  const auto range = [&](const oneapi::tbb::blocked_range<std::size_t>& r) {
-    handoff::begin_task();
-    body(oneapi::tbb::this_task_arena::current_thread_index(), r.begin(), r.end());
-    handoff::end_task();
+template <class T, class Work>
+void TbbBackend::with_open(std::atomic<T*>& slot, T& window, Work&& work) {
+  slot.store(&window, std::memory_order_seq_cst);
+  const auto close = [&] {
+    slot.store(nullptr, std::memory_order_seq_cst);
+    while (helping_.load(std::memory_order_seq_cst) != 0) std::this_thread::yield();
   };
+  try {
+    work();
+  } catch (...) {
+    close();
+    throw;
+  }
+  close();
+}
+
+void TbbBackend::help_loop(LoopWindow& w) {
+  const int slot = oneapi::tbb::this_task_arena::current_thread_index();
+  for (std::size_t b; !w.failed.load(std::memory_order_relaxed) && (b = w.next.fetch_add(1, std::memory_order_relaxed)) < w.blocks;) {
+    try {
+      (*w.body)(slot, b * w.block, std::min(w.n, (b + 1) * w.block));
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(w.m);
+      if (!w.error) w.error = std::current_exception();
+      w.failed.store(true, std::memory_order_relaxed);
+    }
+  }
+}
+
+void TbbBackend::Loop::run(std::size_t n, const Body& body) {
+  // Blocks of lines claimed from a counter, by this thread, by a task per
+  // other thread of the arena (one that waits there takes it), and by the
+  // worker filtering ahead, between its slices (help_open_window): a
+  // parallel_for's iterations would wait until that worker's batch is done.
+  // Bodies get their thread's arena index as slot (distinct at any time).
+  if (n == 0) return;
+  const std::size_t per = 4 * static_cast<std::size_t>(owner_.threads_);
+  LoopWindow w;
+  w.body = &body;
+  w.n = n;
+  w.block = std::max<std::size_t>(1, n / per);
+  w.blocks = (n + w.block - 1) / w.block;
+  const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(owner_.threads_ - 1), w.blocks - 1);
   const auto all = [&] {
     handoff::begin_task();
-    oneapi::tbb::this_task_arena::isolate(
-        [&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, 1), range); });
+    // Isolated: a thread waiting here takes only these blocks, never
+    // another pipeline stage's work, which would hold up the ticks.
+    oneapi::tbb::this_task_arena::isolate([&] {
+      oneapi::tbb::task_group tasks;
+      owner_.with_open(owner_.open_loop_, w, [&] {
+        for (std::size_t h = 0; h < helpers; ++h) {
+          tasks.run([&] {
+            handoff::begin_task();
+            help_loop(w);
+            handoff::end_task();
+          });
+        }
+        help_loop(w);
+      });
+      tasks.wait();
+    });
     handoff::joined();
     handoff::end_task();
   };
   handoff::publish();
   owner_.arena_.execute(all);
   handoff::joined();
+  if (w.error) std::rethrow_exception(w.error);
 }
 
 void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
@@ -137,13 +236,43 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
 void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
   const std::vector<std::uint8_t>& pass = *pass_;
   for (std::size_t i = c.begin; i < c.end; ++i) {
-    if (pass[i]) grid_.match(ev[i], c.verdicts[i - c.begin]);
+    if (pass[i]) {
+      SnapVerdict v;
+      grid_.match(ev[i], v);
+      c.codes[i - c.begin] = VerdictCode::pack(v);
+    }
     const std::size_t done = i + 1 - c.begin;
     if (done % kPublishEvery == 0 || i + 1 == c.end) {
       c.ready.store(done, std::memory_order_release);
       if (c.overtaken.load(std::memory_order_relaxed)) return;
     }
   }
+}
+
+// Helpers take chunks from the end backwards, the committer from the
+// front: a helper that starts late still matches chunks the committer
+// reaches last, and once the committer has claimed a helper's next chunk
+// it has claimed every chunk before that one too, so the helper stops.
+void TbbBackend::help(Window& w) {
+  for (std::size_t k; !w.stop.load(std::memory_order_relaxed) && (k = w.next.fetch_add(1, std::memory_order_relaxed)) < w.chunks;) {
+    Chunk& c = *chunks_[w.chunks - 1 - k];
+    if (!c.claim()) break;
+    match_chunk(*w.events, c);
+  }
+}
+
+void TbbBackend::help_open_window() {
+  // The common case: nothing open, two loads.
+  if (open_window_.load(std::memory_order_relaxed) == nullptr && open_loop_.load(std::memory_order_relaxed) == nullptr) {
+    return;
+  }
+  // Counted in before a window is read: with_open closes the window, then
+  // waits for the count, so a window read here is still open (seq_cst on
+  // both sides: one of the two sees the other's store).
+  helping_.fetch_add(1, std::memory_order_seq_cst);
+  if (Window* w = open_window_.load(std::memory_order_seq_cst)) help(*w);
+  if (LoopWindow* l = open_loop_.load(std::memory_order_seq_cst)) help_loop(*l);
+  helping_.fetch_sub(1, std::memory_order_seq_cst);
 }
 
 void TbbBackend::sync_fresh(const TrackerCore& core) {
@@ -216,25 +345,27 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Tr
     const Event e = ev[i];
     const std::size_t k = i - c.begin;
     if (by_worker && k >= ready) ready = c.ready.load(std::memory_order_acquire);
-    SnapVerdict own;
-    const SnapVerdict* sv = &own;
+    SnapVerdict sv;
+    bool known = false;
     if (by_worker && k < ready) {
-      sv = &c.verdicts[k];
-    } else {
-      if (by_worker) c.overtaken.store(true, std::memory_order_relaxed);
-      grid_.match(e, own);
+      known = VerdictCode::unpack(c.codes[k], sv);
+    } else if (by_worker) {
+      c.overtaken.store(true, std::memory_order_relaxed);
+    }
+    if (!known) {
+      grid_.match(e, sv);
       ++counters_.events_by_committer;
     }
-    if (sv->line_matches == 1 && core.lines().size() == grid_.lines()) {
+    if (sv.line_matches == 1 && core.lines().size() == grid_.lines()) {
       // The common case: one line of the copy and no line created since
       // (which could make it two): complete() would change nothing.
       MatchVerdict v;
       v.line_matches = 1;
-      v.line = sv->line;
+      v.line = sv.line;
       core.commit_filtered(e, v);
       return;
     }
-    core.commit_filtered(e, complete(core, e, *sv));
+    core.commit_filtered(e, complete(core, e, sv));
   });
 }
 
@@ -258,7 +389,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     Chunk& c = *chunks_[j];
     c.begin = begin + j * size;
     c.end = std::min(end, c.begin + size);
-    c.verdicts.resize(c.end - c.begin);  // here, never by a worker: the committer reads it meanwhile
+    c.codes.resize(c.end - c.begin);  // here, never by a worker: the committer reads it meanwhile
     c.claimed.store(false, std::memory_order_relaxed);
     c.overtaken.store(false, std::memory_order_relaxed);
     c.ready.store(0, std::memory_order_relaxed);
@@ -269,49 +400,46 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   // A chunk no worker has claimed yet the committer claims and matches
   // itself, and it never waits for a worker either (Chunk), so one thread
   // alone does everything and a slow worker costs only its unfinished part.
-  auto claim = [](Chunk& c) { return !c.claimed.exchange(true, std::memory_order_relaxed); };
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  // Helpers take chunks from the end backwards, the committer from the
-  // front: a helper that starts late still matches chunks the committer
-  // reaches last, and once the committer has claimed a helper's next chunk
-  // it has claimed every chunk before that one too, so the helper stops.
-  auto worker = [&] {
-    handoff::begin_task();
-    for (std::size_t k; !stop.load(std::memory_order_relaxed) && (k = next.fetch_add(1, std::memory_order_relaxed)) < nchunks;) {
-      Chunk& c = *chunks_[nchunks - 1 - k];
-      if (!claim(c)) break;
-      match_chunk(ev, c);
-    }
-    handoff::end_task();
-  };
-  const std::size_t helpers =
-      n < options_.helper_min_events ? 0 : std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
+  Window window;
+  window.events = &ev;
+  window.chunks = nchunks;
   const auto commit_all = [&] {
     for (std::size_t j = 0; j < nchunks; ++j) {
       Chunk& c = *chunks_[j];
-      commit_chunk(ev, c, !claim(c), core);
+      commit_chunk(ev, c, !c.claim(), core);
     }
   };
+  const std::size_t helpers =
+      n < options_.helper_min_events ? 0 : std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
   if (helpers == 0) {  // one thread, or one chunk: nothing to hand over, no task to start
     commit_all();
     return;
   }
+  // Helpers are a task per helper (a worker waiting in the arena takes it)
+  // and the worker filtering ahead, which looks for this window between
+  // slices of its batch (help_open_window).
+  const auto worker = [&] {
+    handoff::begin_task();
+    help(window);
+    handoff::end_task();
+  };
   const auto match_and_commit = [&] {
     handoff::begin_task();
     // Isolated: while it waits for the helpers, this thread takes no other
     // work (a pipeline stage) that would hold up the commit.
     oneapi::tbb::this_task_arena::isolate([&] {
       oneapi::tbb::task_group tasks;
-      for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
       try {
-        commit_all();
+        with_open(open_window_, window, [&] {
+          for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
+          commit_all();
+          window.stop.store(true, std::memory_order_relaxed);  // helpers still looking for chunks: none is left
+        });
       } catch (...) {
-        stop.store(true);
+        window.stop.store(true, std::memory_order_relaxed);
         tasks.wait();
         throw;
       }
-      stop.store(true, std::memory_order_relaxed);  // workers still looking for chunks: none is left
       tasks.wait();
     });
     handoff::joined();

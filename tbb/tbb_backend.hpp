@@ -15,7 +15,9 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -41,7 +43,7 @@ struct TbbOptions {
   // Microbatches of fewer events the committer matches alone: a helper
   // that has to be woken arrives after it would have been done (the
   // sparse flight's microbatches hold about 700 events).
-  std::size_t helper_min_events = 2048;
+  std::size_t helper_min_events = 1024;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
@@ -82,6 +84,36 @@ class TbbBackend final : public Backend {
 
  private:
   struct Chunk;
+  struct Window;
+  // The matching of the microbatch process() is at: chunks a helper may claim.
+  struct Window {
+    const EventBatch* events = nullptr;
+    std::size_t chunks = 0;
+    std::atomic<std::size_t> next{0};  // helpers claim chunks from the end, counting here
+    std::atomic<bool> stop{false};
+  };
+  // The ticks' per-line loop in progress (Loop::run): blocks of lines to claim.
+  struct LoopWindow {
+    const ParallelLoop::Body* body = nullptr;
+    std::size_t n = 0, block = 1, blocks = 0;
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex m;
+    std::exception_ptr error;  // the first body's exception, rethrown by run()
+  };
+  // A helper's loop over one window: claims and matches chunks until none is left.
+  void help(Window& w);
+  // The same for a loop window: claims blocks of lines and runs the body on them.
+  static void help_loop(LoopWindow& w);
+  // Between two slices of filter_ahead: helps the open window, if any. The
+  // worker that filters ahead is the one that would help, and a microbatch
+  // waiting for its matching (or a tick waiting for its per-line work) is
+  // needed now, the filtered batch only later.
+  void help_open_window();
+  // Opens a window for help_open_window(), runs `work` (which helps too),
+  // then closes it: on return no helper is in the window or can enter it.
+  template <class T, class Work>
+  void with_open(std::atomic<T*>& slot, T& window, Work&& work);
   class Loop final : public ParallelLoop {
    public:
     explicit Loop(TbbBackend& owner) : owner_(owner) {}
@@ -116,6 +148,12 @@ class TbbBackend final : public Backend {
   std::vector<std::uint8_t>* ahead_ = nullptr;
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
   std::vector<std::unique_ptr<Chunk>> chunks_;
+  // The window open for help_open_window(), and how many threads are in it:
+  // process() closes it (nullptr) and waits for that count to reach 0 before
+  // it reuses the chunks.
+  std::atomic<Window*> open_window_{nullptr};
+  std::atomic<LoopWindow*> open_loop_{nullptr};
+  std::atomic<int> helping_{0};
   std::vector<int> cluster_list_, overflow_list_;
   std::vector<std::uint32_t> passed_;  // commit_chunk's scratch (for_each_passed)
   // Objects created since the grid was built, listed by the cells of their

@@ -6,5 +6,6 @@ if(TARGET pltrack_tbb)
       test_identity.cpp
       test_cli.cpp
       test_crossing.cpp
+      test_parallel_loop.cpp
     LIBS pltrack_tbb pltrack_pipeline pltrack_sim)
 endif()
