@@ -37,7 +37,7 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   motion_.max_turn_rad = params.motion_max_turn_deg * deg;
   motion_.max_shift_px = params.motion_max_shift_px;
   motion_.min_t = params.motion_min_t;
-  flanks_ = params.centre_correction || params.clutter_max_flank > 0;
+  flanks_ = params.centre_correction || params.clutter_max_flank > 0 || params.init_retry_us > 0;
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 

@@ -107,6 +107,8 @@ const std::vector<Entry>& entries() {
       {"centre_correction", &Params::centre_correction, "extension: a line with flank events on one side only reports the middle of both edges (wide lines)", kAny, true},
       {"centre_min_ratio", &Params::centre_min_ratio, "... that side holds at least this many events per event of the line in the check interval", kPositive, true},
       {"clutter_max_flank", &Params::clutter_max_flank, "extension: an initializing line whose sparser flank held more events per event of its own than this is not activated (0: off)", kLength, true},
+      {"init_retry_us", &Params::init_retry_us, "extension: an initializing line that fails at the end of its period, with almost no flank events, stays initializing and is tested again at every check, up to this long (0: off)", kTime, true},
+      {"init_retry_max_flank", &Params::init_retry_max_flank, "... its sparser flank held at most this many events per event of its own", kLength, true},
   };
   return table;
 }
@@ -221,6 +223,9 @@ Params preset_params(std::string_view name) {
     // Clutter: texture edges lie among texture events, on both sides.
     p.clutter_max_flank = 0.4;
     p.handover_scene_age_us = 3000000;
+    // Slow or crossed segments: a clean line that is too short at the end of
+    // its initialization gets another 100 ms instead of starting over.
+    p.init_retry_us = 100000;
     return p;
   }
   std::string known;

@@ -135,6 +135,16 @@ struct Params {
   // this many flank events per event it received during its initialization
   // is deleted instead of becoming ACTIVE. 0: off.
   double clutter_max_flank = 0.0;
+  // Initialization retries: an INITIALIZING line that fails the tests at
+  // the end of its period (§8.1; mostly a connected run short of
+  // init_min_length_px: a slow segment fires too few events within the
+  // 50 ms cleanup age, or a crossing cuts its run) but whose sparser flank
+  // held at most init_retry_max_flank events per event of its own (no
+  // texture beside it) stays INITIALIZING and is tested again at every
+  // check, up to this long after its period, instead of being deleted.
+  // 0: off (spec).
+  Micros init_retry_us = 0;
+  double init_retry_max_flank = 0.05;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

@@ -314,6 +314,11 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
       keep_run(l, run, s, extent);
       l.state = LineState::Active;
       became_active = true;
+    } else if (params_.init_retry_us > 0 && now - l.promotion_t < params_.init_period_us + params_.init_retry_us &&
+               std::min(l.flank_n[0], l.flank_n[1]) <= params_.init_retry_max_flank * std::max(l.own_n, 1.0)) {
+      // Extension (init_retry_us): it failed a test, but almost nothing
+      // lies beside it on its sparser side (no texture): it stays
+      // INITIALIZING and is tested again at the next checks.
     } else {
       remove = true;
     }

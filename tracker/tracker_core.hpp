@@ -165,7 +165,7 @@ class TrackerCore {
   MergeRule merge_rule_;
   int trim_max_empty_;
   MotionModel motion_;
-  bool flanks_ = false;  // centre_correction or clutter_max_flank: count flank events
+  bool flanks_ = false;  // centre_correction, clutter_max_flank or init_retry_us: count flank events
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;

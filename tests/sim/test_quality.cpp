@@ -219,6 +219,44 @@ TEST_F(PresetQuality, DenseSegmentsKeepTheirIdsThroughTheScenesMotion) {
   EXPECT_LE(robust.spurious_fraction, 0.05);
 }
 
+// A dense-64 segment moving slowly across itself (at each turn of the
+// wandering camera) or cut by a crossing reaches less than the 70 px
+// initialization length within the 90 ms period; the spec deletes it and a
+// new cluster has to grow and be promoted again. The retry keeps a clean
+// line (almost no flank events on its sparser side) initializing for up to
+// 100 ms more. Mean over the tuning streams (seeds 1-5, 5 s), each
+// simulated once and tracked with the retry on and off.
+TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWithInitializationRetries) {
+  double cov_on = 0, cov_off = 0, spur_on = 0, spur_off = 0, ids_on = 0;
+  constexpr int kSeeds = 5;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    pltrack::test::TempDir tmp;
+    SimRunOptions o;
+    o.scenario = "dense-64";
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.events_path = tmp.file("s.bin");
+    o.truth_path = tmp.file("truth.csv");
+    simulate_files(o);
+    const std::vector<TruthRow> truth = read_truth_csv(o.truth_path);
+    for (const bool retry : {true, false}) {
+      TrackOptions t;
+      t.input = o.events_path;
+      t.params = preset_params("robust");
+      if (!retry) set_param(t.params, "init_retry_us", "0");
+      t.tracks_path = tmp.file("tracks.csv");
+      run_track(t);
+      const Quality q = evaluate(read_tracks_csv(t.tracks_path), truth, {});
+      (retry ? cov_on : cov_off) += q.coverage / kSeeds;
+      (retry ? spur_on : spur_off) += q.spurious_fraction / kSeeds;
+      if (retry) ids_on += q.ids_per_true_line / kSeeds;
+    }
+  }
+  EXPECT_GT(cov_on, cov_off + 0.005) << cov_on << " vs " << cov_off << " without the retry";
+  EXPECT_LE(spur_on, spur_off + 0.002) << spur_on << " vs " << spur_off;
+  EXPECT_LE(spur_on, 0.03);
+  EXPECT_LE(ids_on, 1.5);
+}
+
 TEST_F(PresetQuality, PowerlineFlightIsUnchangedByTheRobustPreset) {
   const auto [paper, robust] = run_presets("powerline-flight", 7, 8.0);
   EXPECT_TRUE(Bounds::good(robust)) << robust.json({});
