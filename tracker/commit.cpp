@@ -74,15 +74,15 @@ void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
   }
 }
 
-// Extensions centre_correction, clutter_max_flank: an event that matched no
+// Extensions centre_correction, clutter_max_flank, init_retry_us: an event that matched no
 // line, counted beside every line whose band it misses by at most flank_px
 // (within the line's reach along it), on its side of the line's canonical
 // normal (the normal's sign follows the motion, the canonical one does not).
-// Lines with an ID only, unless the clutter rule also needs the
-// INITIALIZING ones.
+// Lines with an ID only, unless the clutter rule or the initialization
+// retry also needs the INITIALIZING ones.
 void TrackerCore::note_flank(const Event& e) {
   const double flank = params_.line_add_distance_px + params_.flank_px;
-  const bool all = params_.clutter_max_flank > 0;
+  const bool all = params_.clutter_max_flank > 0 || params_.init_retry_us > 0;
   for (Line& l : lines_) {
     if ((l.id < 0 && !all) || !l.geom.matchable) continue;
     const Point2 m = line_midpoint(l.geom, e.t);
