@@ -223,9 +223,9 @@ Params preset_params(std::string_view name) {
     // Clutter: texture edges lie among texture events, on both sides.
     p.clutter_max_flank = 0.4;
     p.handover_scene_age_us = 3000000;
-    // Slow or crossed segments: a clean line that is too short at the end of
-    // its initialization gets another 100 ms instead of starting over.
-    p.init_retry_us = 100000;
+    // init_retry_us stays off: on dense-64 it gains little coverage (0.748
+    // to 0.757) and costs texture-clutter's held-out seeds spurious time
+    // (mean 0.088 to 0.100, seed 6 0.125 to 0.200; docs/quality.md).
     return p;
   }
   std::string known;

@@ -225,7 +225,8 @@ TEST_F(PresetQuality, DenseSegmentsKeepTheirIdsThroughTheScenesMotion) {
 // new cluster has to grow and be promoted again. The retry keeps a clean
 // line (almost no flank events on its sparser side) initializing for up to
 // 100 ms more. Mean over the tuning streams (seeds 1-5, 5 s), each
-// simulated once and tracked with the retry on and off.
+// simulated once and tracked by the robust preset with the retry on and
+// off (the preset leaves it off: it costs texture-clutter spurious time).
 TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWithInitializationRetries) {
   double cov_on = 0, cov_off = 0, spur_on = 0, spur_off = 0, ids_on = 0;
   constexpr int kSeeds = 5;
@@ -242,7 +243,7 @@ TEST_F(PresetQuality, DenseSegmentsAreCoveredBetterWithInitializationRetries) {
       TrackOptions t;
       t.input = o.events_path;
       t.params = preset_params("robust");
-      if (!retry) set_param(t.params, "init_retry_us", "0");
+      set_param(t.params, "init_retry_us", retry ? "100000" : "0");  // off in robust itself (docs/quality.md)
       t.tracks_path = tmp.file("tracks.csv");
       run_track(t);
       const Quality q = evaluate(read_tracks_csv(t.tracks_path), truth, {});
