@@ -3,13 +3,10 @@
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
 
-#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <functional>
-#include <limits>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "tbb/handoff.hpp"
@@ -28,10 +25,6 @@ struct Slot {
 // Batches decoded and filtered ahead of the tracker, plus the one it tracks.
 constexpr std::size_t kSlots = 4;
 
-// How long a producer with a full ring keeps looking for work of the
-// tracker's before it returns to the arena (only the schedule depends on it).
-constexpr std::chrono::microseconds kLinger{500};
-
 // The producer side: decoding and filtering, batch after batch, in a ring of
 // slots. Whoever holds `producing` (a task on a worker, or the tracking
 // thread itself when no worker has come) fills the next free slot; it never
@@ -43,41 +36,24 @@ class Ahead {
       : reader_(reader), backend_(backend), read_size_(read_size), slots_(kSlots) {}
 
   // Produces up to `limit` batches while a slot is free; false if another
-  // thread is producing. With `linger`, a full ring does not end it at
-  // once: it helps the tracker's open windows (matching, the ticks' loop)
-  // and fills the next slot as soon as one is free, until kLinger has
-  // passed without any window to help.
-  bool produce(std::size_t limit = kSlots, bool linger = false) {
+  // thread is producing.
+  bool produce(std::size_t limit = kSlots) {
     {
       std::lock_guard<std::mutex> lock(m_);
       if (producing_) return false;
       producing_ = true;
     }
-    auto idle_since = std::chrono::steady_clock::now();
-    for (std::size_t made = 0;;) {
+    for (std::size_t made = 0;; ++made) {
       Slot* s = nullptr;
       {
         std::lock_guard<std::mutex> lock(m_);
-        const bool full = produced_ >= released_ + kSlots;
-        if (made == limit || done_ || stop_ || (full && (!linger || std::chrono::steady_clock::now() - idle_since > kLinger))) {
+        if (made == limit || done_ || stop_ || produced_ >= released_ + kSlots) {
           producing_ = false;
           ready_.notify_all();
           return true;
         }
-        if (!full) s = &slots_[produced_ % kSlots];
+        s = &slots_[produced_ % kSlots];
       }
-      if (s == nullptr) {
-        // The ring is full: a worker that went back to the arena would
-        // fall asleep between two windows and be woken tens of
-        // microseconds late for the next one.
-        if (backend_.help_open_window()) {
-          idle_since = std::chrono::steady_clock::now();
-        } else {
-          std::this_thread::yield();
-        }
-        continue;
-      }
-      ++made;
       // Outside the lock: the slot is this thread's until it is published.
       s->error = nullptr;
       s->last = false;
@@ -93,7 +69,6 @@ class Ahead {
         if (s->last || s->error) done_ = true;  // nothing is read after the end or an error
       }
       ready_.notify_all();
-      idle_since = std::chrono::steady_clock::now();
     }
   }
 
@@ -181,7 +156,7 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
       handoff::publish();
       producers.run([&] {
         const handoff::TaskScope task;
-        ahead.produce(std::numeric_limits<std::size_t>::max(), true);
+        ahead.produce();
       });
     };
     try {

@@ -158,11 +158,9 @@ void TbbBackend::with_open(std::atomic<T*>& slot, T& window, Work&& work) {
   close();
 }
 
-bool TbbBackend::help_loop(LoopWindow& w) {
+void TbbBackend::help_loop(LoopWindow& w) {
   const int slot = oneapi::tbb::this_task_arena::current_thread_index();
-  bool helped = false;
   for (std::size_t b; !w.failed.load(std::memory_order_relaxed) && (b = w.next.fetch_add(1, std::memory_order_relaxed)) < w.blocks;) {
-    helped = true;
     try {
       (*w.body)(slot, b * w.block, std::min(w.n, (b + 1) * w.block));
     } catch (...) {
@@ -171,7 +169,6 @@ bool TbbBackend::help_loop(LoopWindow& w) {
       w.failed.store(true, std::memory_order_relaxed);
     }
   }
-  return helped;
 }
 
 void TbbBackend::Loop::run(std::size_t n, const Body& body) {
@@ -256,31 +253,26 @@ void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
 // front: a helper that starts late still matches chunks the committer
 // reaches last, and once the committer has claimed a helper's next chunk
 // it has claimed every chunk before that one too, so the helper stops.
-bool TbbBackend::help(Window& w) {
-  bool helped = false;
+void TbbBackend::help(Window& w) {
   for (std::size_t k; !w.stop.load(std::memory_order_relaxed) && (k = w.next.fetch_add(1, std::memory_order_relaxed)) < w.chunks;) {
     Chunk& c = *chunks_[w.chunks - 1 - k];
     if (!c.claim()) break;
     match_chunk(*w.events, c);
-    helped = true;
   }
-  return helped;
 }
 
-bool TbbBackend::help_open_window() {
+void TbbBackend::help_open_window() {
   // The common case: nothing open, two loads.
   if (open_window_.load(std::memory_order_relaxed) == nullptr && open_loop_.load(std::memory_order_relaxed) == nullptr) {
-    return false;
+    return;
   }
   // Counted in before a window is read: with_open closes the window, then
   // waits for the count, so a window read here is still open (seq_cst on
   // both sides: one of the two sees the other's store).
   helping_.fetch_add(1, std::memory_order_seq_cst);
-  bool helped = false;
-  if (Window* w = open_window_.load(std::memory_order_seq_cst)) helped = help(*w);
-  if (LoopWindow* l = open_loop_.load(std::memory_order_seq_cst)) helped = help_loop(*l) || helped;
+  if (Window* w = open_window_.load(std::memory_order_seq_cst)) help(*w);
+  if (LoopWindow* l = open_loop_.load(std::memory_order_seq_cst)) help_loop(*l);
   helping_.fetch_sub(1, std::memory_order_seq_cst);
-  return helped;
 }
 
 void TbbBackend::sync_fresh(const TrackerCore& core) {

@@ -81,11 +81,6 @@ class TbbBackend final : public Backend {
   // filter_ahead() in stream order, each exactly once.
   void filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass);
   void use_verdicts(std::vector<std::uint8_t>* pass) { ahead_ = pass; }
-  // Helps the window process() or the ticks' loop has open, if any (any
-  // thread of the arena but the tracking one); true if it did some of its
-  // work. filter_ahead() calls it between slices; a driver whose worker has
-  // nothing to filter may call it in a loop (tbb/feed.cpp).
-  bool help_open_window();
 
  private:
   struct Chunk;
@@ -106,11 +101,15 @@ class TbbBackend final : public Backend {
     std::mutex m;
     std::exception_ptr error;  // the first body's exception, rethrown by run()
   };
-  // A helper's loop over one window: claims and matches chunks until none
-  // is left; true if it matched one.
-  bool help(Window& w);
+  // A helper's loop over one window: claims and matches chunks until none is left.
+  void help(Window& w);
   // The same for a loop window: claims blocks of lines and runs the body on them.
-  static bool help_loop(LoopWindow& w);
+  static void help_loop(LoopWindow& w);
+  // Between two slices of filter_ahead: helps the open window, if any. The
+  // worker that filters ahead is the one that would help, and a microbatch
+  // waiting for its matching (or a tick waiting for its per-line work) is
+  // needed now, the filtered batch only later.
+  void help_open_window();
   // Opens a window for help_open_window(), runs `work` (which helps too),
   // then closes it: on return no helper is in the window or can enter it.
   template <class T, class Work>
