@@ -42,7 +42,9 @@ struct TbbOptions {
   std::size_t min_chunk = 64;
   // Microbatches of fewer events the committer matches alone: a helper
   // that has to be woken arrives after it would have been done (the
-  // sparse flight's microbatches hold about 700 events).
+  // sparse flight's microbatches hold about 700 events). 1024 rather than
+  // 2048: dense-64 2.5 % faster by wall time, the flight the same by wall
+  // time and 8-15 % more CPU time (docs/tbb.md).
   std::size_t helper_min_events = 1024;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
@@ -84,7 +86,6 @@ class TbbBackend final : public Backend {
 
  private:
   struct Chunk;
-  struct Window;
   // The matching of the microbatch process() is at: chunks a helper may claim.
   struct Window {
     const EventBatch* events = nullptr;
