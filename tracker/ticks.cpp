@@ -76,6 +76,11 @@ void TrackerCore::run_tick(Micros t) {
 void TrackerCore::refresh(Micros now) {
   std::uint64_t refits = 0;
   for (const Line& l : lines_) refits += l.dirty && l.events.size() >= 3;
+  // density = recent events / length < threshold, written without a division.
+  const Micros recent_after = now - params_.hibernation_window_us;
+  // Each line's refit, hibernation switch and geometry read and write only
+  // that line (the switch reads the new fit, the geometry the new state):
+  // one pass of the per-line loop.
   each_line(refits * kFitWork, [&](LineScratch&, std::size_t i) {
     Line& l = lines_[i];
     if (l.dirty && l.events.size() >= 3) {
@@ -87,18 +92,7 @@ void TrackerCore::refresh(Micros now) {
       }
     }
     l.dirty = false;
-  });
-  for (Cluster& c : clusters_) {
-    if (!c.alive || !c.dirty) continue;
-    c.fit = fit_line2(c.events.moments());
-    c.geom = make_cluster_geom(c.fit, params_);
-    c.dirty = false;
-  }
-  if (params_.hibernation) {
-    // density = recent events / length < threshold, written without a division.
-    const Micros recent_after = now - params_.hibernation_window_us;
-    for (Line& l : lines_) {
-      if (l.state == LineState::Initializing) continue;
+    if (params_.hibernation && l.state != LineState::Initializing) {
       const double recent = static_cast<double>(l.events.count_after(recent_after));
       const bool sparse = recent < params_.hibernation_density * l.fit.length;
       if (l.state == LineState::Active && sparse) {
@@ -108,8 +102,14 @@ void TrackerCore::refresh(Micros now) {
         l.state = LineState::Active;
       }
     }
+    l.geom = make_line_geom(l.fit, l.state, l.events.origin(), params_);
+  });
+  for (Cluster& c : clusters_) {
+    if (!c.alive || !c.dirty) continue;
+    c.fit = fit_line2(c.events.moments());
+    c.geom = make_cluster_geom(c.fit, params_);
+    c.dirty = false;
   }
-  for (Line& l : lines_) l.geom = make_line_geom(l.fit, l.state, l.events.origin(), params_);
   compact_clusters();
 }
 
