@@ -158,15 +158,50 @@ void TbbBackend::with_open(std::atomic<T*>& slot, T& window, Work&& work) {
   close();
 }
 
+template <class T, class Help, class Own>
+void TbbBackend::share(std::atomic<T*>& slot, T& window, std::size_t helpers, Help&& help, Own&& own) {
+  const auto all = [&] {
+    handoff::begin_task();
+    // Isolated: while it waits for the helpers, this thread takes no other
+    // work (a pipeline stage) that would hold up the tracking.
+    oneapi::tbb::this_task_arena::isolate([&] {
+      oneapi::tbb::task_group tasks;
+      try {
+        with_open(slot, window, [&] {
+          for (std::size_t h = 0; h < helpers; ++h) {
+            tasks.run([&] {
+              handoff::begin_task();
+              help(window);
+              handoff::end_task();
+            });
+          }
+          own();
+          window.stop.store(true, std::memory_order_relaxed);
+        });
+      } catch (...) {
+        window.stop.store(true, std::memory_order_relaxed);
+        tasks.wait();
+        throw;
+      }
+      tasks.wait();
+    });
+    handoff::joined();
+    handoff::end_task();
+  };
+  handoff::publish();
+  arena_.execute(all);
+  handoff::joined();
+}
+
 void TbbBackend::help_loop(LoopWindow& w) {
   const int slot = oneapi::tbb::this_task_arena::current_thread_index();
-  for (std::size_t b; !w.failed.load(std::memory_order_relaxed) && (b = w.next.fetch_add(1, std::memory_order_relaxed)) < w.blocks;) {
+  for (std::size_t b; !w.stop.load(std::memory_order_relaxed) && (b = w.next.fetch_add(1, std::memory_order_relaxed)) < w.blocks;) {
     try {
       (*w.body)(slot, b * w.block, std::min(w.n, (b + 1) * w.block));
     } catch (...) {
       const std::lock_guard<std::mutex> lock(w.m);
       if (!w.error) w.error = std::current_exception();
-      w.failed.store(true, std::memory_order_relaxed);
+      w.stop.store(true, std::memory_order_relaxed);
     }
   }
 }
@@ -185,30 +220,8 @@ void TbbBackend::Loop::run(std::size_t n, const Body& body) {
   w.block = std::max<std::size_t>(1, n / per);
   w.blocks = (n + w.block - 1) / w.block;
   const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(owner_.threads_ - 1), w.blocks - 1);
-  const auto all = [&] {
-    handoff::begin_task();
-    // Isolated: a thread waiting here takes only these blocks, never
-    // another pipeline stage's work, which would hold up the ticks.
-    oneapi::tbb::this_task_arena::isolate([&] {
-      oneapi::tbb::task_group tasks;
-      owner_.with_open(owner_.open_loop_, w, [&] {
-        for (std::size_t h = 0; h < helpers; ++h) {
-          tasks.run([&] {
-            handoff::begin_task();
-            help_loop(w);
-            handoff::end_task();
-          });
-        }
-        help_loop(w);
-      });
-      tasks.wait();
-    });
-    handoff::joined();
-    handoff::end_task();
-  };
-  handoff::publish();
-  owner_.arena_.execute(all);
-  handoff::joined();
+  const auto help = [](LoopWindow& lw) { help_loop(lw); };
+  owner_.share(owner_.open_loop_, w, helpers, help, [&] { help_loop(w); });
   if (w.error) std::rethrow_exception(w.error);
 }
 
@@ -418,36 +431,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   // Helpers are a task per helper (a worker waiting in the arena takes it)
   // and the worker filtering ahead, which looks for this window between
   // slices of its batch (help_open_window).
-  const auto worker = [&] {
-    handoff::begin_task();
-    help(window);
-    handoff::end_task();
-  };
-  const auto match_and_commit = [&] {
-    handoff::begin_task();
-    // Isolated: while it waits for the helpers, this thread takes no other
-    // work (a pipeline stage) that would hold up the commit.
-    oneapi::tbb::this_task_arena::isolate([&] {
-      oneapi::tbb::task_group tasks;
-      try {
-        with_open(open_window_, window, [&] {
-          for (std::size_t h = 0; h < helpers; ++h) tasks.run(worker);
-          commit_all();
-          window.stop.store(true, std::memory_order_relaxed);  // helpers still looking for chunks: none is left
-        });
-      } catch (...) {
-        window.stop.store(true, std::memory_order_relaxed);
-        tasks.wait();
-        throw;
-      }
-      tasks.wait();
-    });
-    handoff::joined();
-    handoff::end_task();
-  };
-  handoff::publish();
-  arena_.execute(match_and_commit);
-  handoff::joined();
+  share(open_window_, window, helpers, [this](Window& w) { help(w); }, commit_all);
 }
 
 std::vector<BackendFigure> TbbBackend::figures() const {

@@ -98,7 +98,7 @@ class TbbBackend final : public Backend {
     const ParallelLoop::Body* body = nullptr;
     std::size_t n = 0, block = 1, blocks = 0;
     std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
+    std::atomic<bool> stop{false};  // a body failed, or the loop is done
     std::mutex m;
     std::exception_ptr error;  // the first body's exception, rethrown by run()
   };
@@ -115,6 +115,12 @@ class TbbBackend final : public Backend {
   // then closes it: on return no helper is in the window or can enter it.
   template <class T, class Work>
   void with_open(std::atomic<T*>& slot, T& window, Work&& work);
+  // The calling thread's part of a window (`own`) beside `helpers` tasks
+  // running help(window) on the arena, with the window open to the worker
+  // filtering ahead; returns when no helper is in it. T has `stop`, set
+  // once `own` is done (or threw): helpers still looking for work find none.
+  template <class T, class Help, class Own>
+  void share(std::atomic<T*>& slot, T& window, std::size_t helpers, Help&& help, Own&& own);
   class Loop final : public ParallelLoop {
    public:
     explicit Loop(TbbBackend& owner) : owner_(owner) {}
