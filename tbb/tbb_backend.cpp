@@ -262,16 +262,28 @@ void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
   }
 }
 
-// Helpers take chunks from the end backwards, the committer from the
-// front: a helper that starts late still matches chunks the committer
-// reaches last, and once the committer has claimed a helper's next chunk
-// it has claimed every chunk before that one too, so the helper stops.
+// Helpers take chunks from the front, just ahead of the committer; a chunk
+// already claimed (by the committer, which got there first, or from the
+// back, see commit_chunk) is skipped.
 void TbbBackend::help(Window& w) {
   for (std::size_t k; !w.stop.load(std::memory_order_relaxed) && (k = w.next.fetch_add(1, std::memory_order_relaxed)) < w.chunks;) {
-    Chunk& c = *chunks_[w.chunks - 1 - k];
-    if (!c.claim()) break;
-    match_chunk(*w.events, c);
+    Chunk& c = *chunks_[k];
+    if (c.claim()) match_chunk(*w.events, c);
   }
+}
+
+bool TbbBackend::match_from_back(Window& w) {
+  while (w.back > 0) {
+    Chunk& c = *chunks_[w.back - 1];
+    if (!c.claim()) {  // a helper got there: every chunk before it is claimed or taken in order
+      w.back = 0;
+      return false;
+    }
+    --w.back;
+    match_chunk(*w.events, c);
+    return true;
+  }
+  return false;
 }
 
 void TbbBackend::help_open_window() {
@@ -352,12 +364,20 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
   return v;
 }
 
-void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core) {
+void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window* w, TrackerCore& core) {
   std::size_t ready = by_worker ? c.ready.load(std::memory_order_acquire) : 0;
   for_each_passed(pass_->data() + c.begin, c.begin, c.end, core, passed_, [&](std::size_t i) {
     const Event e = ev[i];
     const std::size_t k = i - c.begin;
-    if (by_worker && k >= ready) ready = c.ready.load(std::memory_order_acquire);
+    if (by_worker && k >= ready) {
+      // The helper is not this far yet: rather than match the events it is
+      // about to match, match the last chunk nobody has claimed, while it
+      // goes on (the helper would be idle once every chunk is matched, while
+      // this thread still commits them).
+      for (ready = c.ready.load(std::memory_order_acquire); k >= ready && w != nullptr && match_from_back(*w);) {
+        ready = c.ready.load(std::memory_order_acquire);
+      }
+    }
     SnapVerdict sv;
     bool known = false;
     if (by_worker && k < ready) {
@@ -413,18 +433,23 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   // A chunk no worker has claimed yet the committer claims and matches
   // itself, and it never waits for a worker either (Chunk), so one thread
   // alone does everything and a slow worker costs only its unfinished part.
+  // While a worker's chunk is not ready, the committer matches the last
+  // unclaimed chunk instead (commit_chunk): meeting the worker in the middle
+  // left the worker idle while the committer committed the second half.
   Window window;
   window.events = &ev;
   window.chunks = nchunks;
+  window.back = nchunks;
   const auto commit_all = [&] {
     for (std::size_t j = 0; j < nchunks; ++j) {
       Chunk& c = *chunks_[j];
-      commit_chunk(ev, c, !c.claim(), core);
+      commit_chunk(ev, c, !c.claim(), &window, core);
     }
   };
   const std::size_t helpers =
       n < options_.helper_min_events ? 0 : std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
   if (helpers == 0) {  // one thread, or one chunk: nothing to hand over, no task to start
+    window.back = 0;
     commit_all();
     return;
   }

@@ -90,8 +90,9 @@ class TbbBackend final : public Backend {
   struct Window {
     const EventBatch* events = nullptr;
     std::size_t chunks = 0;
-    std::atomic<std::size_t> next{0};  // helpers claim chunks from the end, counting here
+    std::atomic<std::size_t> next{0};  // helpers claim chunks from the front, counting here
     std::atomic<bool> stop{false};
+    std::size_t back = 0;  // the committer's: chunks [back, chunks) it has claimed from the back
   };
   // The ticks' per-line loop in progress (Loop::run): blocks of lines to claim.
   struct LoopWindow {
@@ -134,7 +135,11 @@ class TbbBackend final : public Backend {
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
   // by_worker: a worker claimed the chunk (its published verdicts are used).
-  void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, TrackerCore& core);
+  // w: the open window (nullptr: no helper), whose unclaimed chunks the
+  // committer matches from the back while a helper's chunk is not ready.
+  void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window* w, TrackerCore& core);
+  // Claims and matches the last unclaimed chunk of w; false if there is none.
+  bool match_from_back(Window& w);
   MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv);
   void sync_fresh(const TrackerCore& core);
 
