@@ -20,6 +20,8 @@ MatchGrid::MatchGrid(SensorSize sensor, const Params& params, int cell_px)
       cell_px_(std::max(1, cell_px)) {
   grid_w_ = (sensor.width + cell_px_ - 1) / cell_px_;
   grid_h_ = (sensor.height + cell_px_ - 1) / cell_px_;
+  for (int x = 0; x < sensor.width; ++x) column_of_x_.push_back(static_cast<std::uint32_t>(x / cell_px_));
+  for (int y = 0; y < sensor.height; ++y) row_of_y_.push_back(static_cast<std::uint32_t>((y / cell_px_) * grid_w_));
 }
 
 MatchGrid::Region MatchGrid::line_region(const LineGeom& g) const {
@@ -122,9 +124,8 @@ void MatchGrid::build(const TrackerCore& core, Micros t0, Micros t1) {
 }
 
 template <class Sink>
-void MatchGrid::for_matching_clusters(const Event& e, Sink&& sink) const {
+void MatchGrid::for_matching_clusters(const Event& e, std::size_t cell, Sink&& sink) const {
   const double ex = e.x, ey = e.y;
-  const std::size_t cell = cell_of(e);
   // The tests of a group of the cell's clusters without a branch per
   // cluster (their outcomes follow no pattern), then the hits in order.
   constexpr std::uint32_t kGroup = 32;
@@ -176,7 +177,7 @@ void MatchGrid::match(const Event& e, SnapVerdict& v) const {
   v.line_matches = static_cast<std::int16_t>(count);
   v.line = first;
   if (count >= 1) return;
-  for_matching_clusters(e, [&](int j) {
+  for_matching_clusters(e, cell, [&](int j) {
     if (v.n_clusters < SnapVerdict::kInline) v.clusters[v.n_clusters] = j;
     if (v.n_clusters <= SnapVerdict::kInline) ++v.n_clusters;  // kInline + 1: "more", see matching_clusters
   });
@@ -198,7 +199,7 @@ void MatchGrid::cluster_cells(const ClusterGeom& g, std::vector<std::uint32_t>& 
 
 void MatchGrid::matching_clusters(const Event& e, std::vector<int>& out) const {
   out.clear();
-  for_matching_clusters(e, [&](int j) { out.push_back(j); });
+  for_matching_clusters(e, cell_of(e), [&](int j) { out.push_back(j); });
 }
 
 }  // namespace pltrack

@@ -89,14 +89,15 @@ class MatchGrid {
   void cover(const Region& r, std::int32_t object, std::vector<Hit>& out) const;
   void index(std::vector<Hit>& hits, Cells& cells) const;
   template <class Sink>
-  void for_matching_clusters(const Event& e, Sink&& sink) const;
-  std::size_t cell_of(const Event& e) const {
-    return static_cast<std::size_t>(e.y / cell_px_) * static_cast<std::size_t>(grid_w_) + e.x / cell_px_;
-  }
+  void for_matching_clusters(const Event& e, std::size_t cell, Sink&& sink) const;
+  // By table (events lie on the sensor): the two integer divisions were a
+  // tenth of a match.
+  std::size_t cell_of(const Event& e) const { return row_of_y_[e.y] + column_of_x_[e.x]; }
 
   SensorSize sensor_;
   double line_distance_, cluster_distance_;
   int cell_px_, grid_w_, grid_h_;
+  std::vector<std::uint32_t> column_of_x_, row_of_y_;  // x / cell_px_; (y / cell_px_) * grid_w_
   Micros t0_ = 0, t1_ = -1;
   std::vector<LineGeom> lines_;
   std::vector<Band> bands_;  // by line

@@ -389,11 +389,13 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
       grid_.match(e, sv);
       ++counters_.events_by_committer;
     }
-    if (sv.line_matches == 1 && core.lines().size() == grid_.lines()) {
-      // The common case: one line of the copy and no line created since
-      // (which could make it two): complete() would change nothing.
+    if ((sv.line_matches == 1 && core.lines().size() == grid_.lines()) || sv.line_matches >= 2) {
+      // The common cases: one line of the copy and no line created since
+      // (which could make it two), or two lines of the copy already (the
+      // event is dropped, whatever was created since): complete() would
+      // change nothing.
       MatchVerdict v;
-      v.line_matches = 1;
+      v.line_matches = sv.line_matches;
       v.line = sv.line;
       core.commit_filtered(e, v);
       return;
