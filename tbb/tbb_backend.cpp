@@ -247,18 +247,24 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
 }
 
 void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
-  const std::vector<std::uint8_t>& pass = *pass_;
-  for (std::size_t i = c.begin; i < c.end; ++i) {
-    if (pass[i]) {
+  const std::uint8_t* pass = pass_->data();
+  for (std::size_t from = c.begin; from < c.end; from += kPublishEvery) {
+    const std::size_t to = std::min(c.end, from + kPublishEvery);
+    // The passed events of the piece listed first, without a branch (a
+    // third or more fail the filter, in no pattern), then matched.
+    std::uint32_t listed[kPublishEvery];
+    std::size_t n = 0;
+    for (std::size_t i = from; i < to; ++i) {
+      listed[n] = static_cast<std::uint32_t>(i - c.begin);
+      n += pass[i] != 0;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
       SnapVerdict v;
-      grid_.match(ev[i], v);
-      c.codes[i - c.begin] = VerdictCode::pack(v);
+      grid_.match(ev[c.begin + listed[j]], v);
+      c.codes[listed[j]] = VerdictCode::pack(v);
     }
-    const std::size_t done = i + 1 - c.begin;
-    if (done % kPublishEvery == 0 || i + 1 == c.end) {
-      c.ready.store(done, std::memory_order_release);
-      if (c.overtaken.load(std::memory_order_relaxed)) return;
-    }
+    c.ready.store(to - c.begin, std::memory_order_release);
+    if (c.overtaken.load(std::memory_order_relaxed)) return;
   }
 }
 
@@ -381,7 +387,16 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
     SnapVerdict sv;
     bool known = false;
     if (by_worker && k < ready) {
-      known = VerdictCode::unpack(c.codes[k], sv);
+      const std::int32_t code = c.codes[k];
+      // The common cases below, straight from the code.
+      if (code >= 0 ? core.lines().size() == grid_.lines() : code == VerdictCode::kLines) {
+        MatchVerdict v;
+        v.line_matches = code >= 0 ? 1 : 2;
+        v.line = code >= 0 ? code : -1;
+        core.commit_filtered(e, v);
+        return;
+      }
+      known = VerdictCode::unpack(code, sv);
     } else if (by_worker) {
       c.overtaken.store(true, std::memory_order_relaxed);
     }
