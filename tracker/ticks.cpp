@@ -17,6 +17,8 @@ Micros floor_div(Micros a, Micros b) { return a / b - ((a % b != 0) && ((a < 0) 
 
 // each_line's work of a plane fit, in events visited (ParallelLoop::min_work).
 constexpr std::uint64_t kFitWork = 512;
+// ... and of a cluster's line fit (2-D, from its moments: about a quarter).
+constexpr std::uint64_t kClusterFitWork = 128;
 
 std::uint64_t events_of(const std::vector<Line>& lines) {
   std::uint64_t n = 0;
@@ -32,7 +34,10 @@ void TrackerCore::set_parallel_loop(ParallelLoop* loop) {
 }
 
 void TrackerCore::each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body) {
-  const std::size_t n = lines_.size();
+  each_index(lines_.size(), work, body);
+}
+
+void TrackerCore::each_index(std::size_t n, std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body) {
   if (loop_ == nullptr || n < 2 || work < loop_->min_work()) {
     for (std::size_t i = 0; i < n; ++i) body(line_scratch_[0], i);
     return;
@@ -76,12 +81,24 @@ void TrackerCore::run_tick(Micros t) {
 void TrackerCore::refresh(Micros now) {
   std::uint64_t refits = 0;
   for (const Line& l : lines_) refits += l.dirty && l.events.size() >= 3;
+  std::uint64_t cluster_refits = 0;
+  for (const Cluster& c : clusters_) cluster_refits += c.alive && c.dirty;
   // density = recent events / length < threshold, written without a division.
   const Micros recent_after = now - params_.hibernation_window_us;
   // Each line's refit, hibernation switch and geometry read and write only
-  // that line (the switch reads the new fit, the geometry the new state):
-  // one pass of the per-line loop.
-  each_line(refits * kFitWork, [&](LineScratch&, std::size_t i) {
+  // that line (the switch reads the new fit, the geometry the new state),
+  // and each cluster's refit only that cluster: one pass of the loop, over
+  // the lines, then the clusters.
+  const std::size_t n_lines = lines_.size();
+  each_index(n_lines + clusters_.size(), refits * kFitWork + cluster_refits * kClusterFitWork, [&](LineScratch&, std::size_t i) {
+    if (i >= n_lines) {
+      Cluster& c = clusters_[i - n_lines];
+      if (!c.alive || !c.dirty) return;
+      c.fit = fit_line2(c.events.moments());
+      c.geom = make_cluster_geom(c.fit, params_);
+      c.dirty = false;
+      return;
+    }
     Line& l = lines_[i];
     if (l.dirty && l.events.size() >= 3) {
       l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
@@ -104,12 +121,6 @@ void TrackerCore::refresh(Micros now) {
     }
     l.geom = make_line_geom(l.fit, l.state, l.events.origin(), params_);
   });
-  for (Cluster& c : clusters_) {
-    if (!c.alive || !c.dirty) continue;
-    c.fit = fit_line2(c.events.moments());
-    c.geom = make_cluster_geom(c.fit, params_);
-    c.dirty = false;
-  }
   compact_clusters();
 }
 

@@ -148,6 +148,8 @@ class TrackerCore {
   // Calls body(scratch, i) for every line i, through the loop when one is set
   // and `work` (about the events the calls visit) is worth the hand-over.
   void each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
+  // The same for every i in [0, n), for loops over lines and then clusters.
+  void each_index(std::size_t n, std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
   // The per-line part of check_lines: may touch only `line` and `s`.
   enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
   LineCheck check_line(Line& line, Micros now, LineScratch& s, KnownExtent& extent) const;
