@@ -387,16 +387,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
     SnapVerdict sv;
     bool known = false;
     if (by_worker && k < ready) {
-      const std::int32_t code = c.codes[k];
-      // The common cases below, straight from the code.
-      if (code >= 0 ? core.lines().size() == grid_.lines() : code == VerdictCode::kLines) {
-        MatchVerdict v;
-        v.line_matches = code >= 0 ? 1 : 2;
-        v.line = code >= 0 ? code : -1;
-        core.commit_filtered(e, v);
-        return;
-      }
-      known = VerdictCode::unpack(code, sv);
+      known = VerdictCode::unpack(c.codes[k], sv);
     } else if (by_worker) {
       c.overtaken.store(true, std::memory_order_relaxed);
     }
