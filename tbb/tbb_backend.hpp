@@ -50,8 +50,11 @@ struct TbbOptions {
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
   // The ticks' per-line work goes to the arena from this much work on
-  // (ParallelLoop::min_work; 0: always).
-  std::uint64_t loop_min_work = 16384;
+  // (ParallelLoop::min_work; 0: always). 4096 rather than 16384 since the
+  // committer matches from the back (it takes up the slack the helper
+  // leaves): the 60 s flight 4 % faster by wall time at the same CPU time,
+  // dense-64 1 % (docs/tbb.md).
+  std::uint64_t loop_min_work = 4096;
 };
 
 struct TbbCounters {
