@@ -23,7 +23,10 @@ class EventSet {
 
   // Moments are relative to this time, so that t stays small in the fits.
   Micros origin() const { return origin_; }
-  const Moments& moments() const { return moments_; }
+  const Moments& moments() const {
+    settle();
+    return moments_;
+  }
   std::size_t size() const { return ev_.size() - head_; }
   bool empty() const { return size() == 0; }
   const PointEvent* begin() const { return ev_.data() + head_; }
@@ -32,20 +35,34 @@ class EventSet {
 
   // Appends an event no older than the newest one (the per-event path).
   void push_back(PointEvent e) {
+    settle();
     ev_.push_back(e);
     moments_.add(e.x, e.y, e.t - origin_);
+    summed_ = ev_.size();
   }
+
+  // The same without adding the event to the sums yet: they take it when
+  // they are next read (moments(), or any change but another append), all
+  // pending events in one pass with the run's sums in registers. Integer
+  // sums are exact in any grouping, so the sums are those of push_back.
+  // The commit's joins to lines use it: their sums are read at the next
+  // refit (on the tbb backend in the ticks' per-line loop, on any thread),
+  // not by the thread that commits every event.
+  void push_back_unsummed(PointEvent e) { ev_.push_back(e); }
 
   // Inserts events in any order (a chain's cells); keeps time order.
   void insert_unsorted(PointEvent e) {
+    settle();
     auto it = std::upper_bound(ev_.begin() + static_cast<long>(head_), ev_.end(), e.t,
                                [](Micros t, const PointEvent& p) { return t < p.t; });
     ev_.insert(it, e);
     moments_.add(e.x, e.y, e.t - origin_);
+    summed_ = ev_.size();
   }
 
   // Takes all events of `other` (a merge); ties keep this set's events first.
   void merge_from(const EventSet& other) {
+    settle();  // other's sums are not read: its events are summed below
     std::vector<PointEvent> out;
     out.reserve(size() + other.size());
     std::merge(begin(), end(), other.begin(), other.end(), std::back_inserter(out),
@@ -58,10 +75,12 @@ class EventSet {
     moments_.add(added.sums());
     ev_ = std::move(out);
     head_ = 0;
+    summed_ = ev_.size();
   }
 
   // Drops events with t < cutoff; returns how many.
   std::size_t drop_before(Micros cutoff) {
+    settle();
     std::size_t dropped = 0;
     RunMoments gone;
     while (head_ < ev_.size() && ev_[head_].t < cutoff) {
@@ -86,6 +105,7 @@ class EventSet {
   // time order); returns how many were removed.
   template <class Keep>
   std::size_t keep_if(Keep&& keep) {
+    settle();
     std::size_t w = 0, removed = 0;
     const std::size_t n = size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -99,6 +119,7 @@ class EventSet {
     }
     ev_.resize(w);
     head_ = 0;
+    summed_ = ev_.size();
     return removed;
   }
 
@@ -116,11 +137,30 @@ class EventSet {
   void compact() {
     ev_.erase(ev_.begin(), ev_.begin() + static_cast<long>(head_));
     head_ = 0;
+    summed_ = ev_.size();
+  }
+
+  // Adds the events appended by push_back_unsummed to the sums. Const and
+  // mutating: a set is only ever used by one thread at a time (the commit,
+  // or the per-line loop's body for its line).
+  void settle() const {
+    if (summed_ == ev_.size()) return;
+    RunMoments r;
+    for (std::size_t i = summed_; i < ev_.size(); ++i) {
+      r.add(ev_[i].x, ev_[i].y, ev_[i].t - origin_);
+      if (r.full()) {
+        moments_.add(r.sums());
+        r = RunMoments();
+      }
+    }
+    moments_.add(r.sums());
+    summed_ = ev_.size();
   }
 
   std::vector<PointEvent> ev_;
   std::size_t head_ = 0;
-  Moments moments_;
+  mutable std::size_t summed_ = 0;  // ev_[summed_, size) are not in moments_ yet
+  mutable Moments moments_;
   Micros origin_ = 0;
 };
 

@@ -104,6 +104,67 @@ TEST(EventSetMoments, RunsDroppedOrMergedAtOnceGiveTheSumsOfOneByOne) {
   EXPECT_TRUE(same(a.moments(), Moments{}));
 }
 
+// push_back_unsummed (the joins to lines) leaves the sums to the next
+// read or change; whatever comes next, the sums are those of push_back.
+TEST(EventSetMoments, EventsAppendedUnsummedGiveTheSumsOfPushBack) {
+  std::mt19937_64 rng(12);
+  Micros t = 2'000'000;
+  auto next = [&] {
+    t += static_cast<Micros>(rng() % 40);
+    return PointEvent{t, static_cast<std::int16_t>(static_cast<int>(rng() % 65536) - 32768),
+                      static_cast<std::int16_t>(static_cast<int>(rng() % 65536) - 32768)};
+  };
+  auto same = [](const Moments& a, const Moments& b) {
+    return a.n == b.n && a.sx == b.sx && a.sy == b.sy && a.st == b.st && a.sxx == b.sxx && a.sxy == b.sxy &&
+           a.sxt == b.sxt && a.syy == b.syy && a.syt == b.syt && a.stt == b.stt;
+  };
+  EventSet summed(-7), unsummed(-7);
+  for (int round = 0; round < 40; ++round) {
+    for (int i = 0; i < 1 + static_cast<int>(rng() % 300); ++i) {
+      const PointEvent e = next();
+      summed.push_back(e);
+      if (rng() % 4 == 0) {
+        unsummed.push_back(e);  // mixed with summed appends
+      } else {
+        unsummed.push_back_unsummed(e);
+      }
+    }
+    switch (round % 5) {  // then one of the changes that reads or rewrites the sums
+      case 0: {
+        const Micros cut = summed.begin()[summed.size() / 3].t;
+        EXPECT_EQ(summed.drop_before(cut), unsummed.drop_before(cut));
+        break;
+      }
+      case 1: {
+        EventSet other(-7);
+        for (int i = 0; i < 50; ++i) other.push_back({t - static_cast<Micros>(rng() % 1000), 3, 4});
+        EventSet copy = other;
+        summed.merge_from(other);
+        unsummed.merge_from(copy);
+        break;
+      }
+      case 2: {
+        auto odd = [](std::size_t i, const PointEvent&) { return i % 7 != 3; };
+        EXPECT_EQ(summed.keep_if(odd), unsummed.keep_if(odd));
+        break;
+      }
+      case 3: {
+        const PointEvent e{t - 500, 11, -12};
+        summed.insert_unsorted(e);
+        unsummed.insert_unsorted(e);
+        break;
+      }
+      default:
+        break;  // only a read
+    }
+    ASSERT_EQ(summed.size(), unsummed.size());
+    EXPECT_TRUE(same(summed.moments(), unsummed.moments())) << "round " << round;
+  }
+  // The sums are also right with nothing pending, and after appends alone.
+  for (int i = 0; i < 100; ++i) unsummed.push_back_unsummed(next());
+  EXPECT_EQ(unsummed.moments().n, static_cast<std::int64_t>(unsummed.size()));
+}
+
 using Initialization = CoreTest;
 
 TEST_F(Initialization, BecomesActiveWithSeventyConnectedPixels) {
