@@ -1,5 +1,6 @@
 // The events a line or cluster holds, in time order, with their exact
-// moment sums kept up to date on every change.
+// moment sums: up to date on every change, except for events appended by
+// push_back_unsummed, which the sums take when they are next read.
 #pragma once
 
 #include <algorithm>
