@@ -279,17 +279,15 @@ void TbbBackend::help(Window& w) {
 }
 
 bool TbbBackend::match_from_back(Window& w) {
-  while (w.back > 0) {
-    Chunk& c = *chunks_[w.back - 1];
-    if (!c.claim()) {  // a helper got there: every chunk before it is claimed or taken in order
-      w.back = 0;
-      return false;
-    }
-    --w.back;
-    match_chunk(*w.events, c);
-    return true;
+  if (w.back == 0) return false;
+  Chunk& c = *chunks_[w.back - 1];
+  if (!c.claim()) {  // a helper got there: every chunk before it is claimed or taken in order
+    w.back = 0;
+    return false;
   }
-  return false;
+  --w.back;
+  match_chunk(*w.events, c);
+  return true;
 }
 
 void TbbBackend::help_open_window() {
@@ -370,7 +368,7 @@ MatchVerdict TbbBackend::complete(const TrackerCore& core, const Event& e, const
   return v;
 }
 
-void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window* w, TrackerCore& core) {
+void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window& w, TrackerCore& core) {
   std::size_t ready = by_worker ? c.ready.load(std::memory_order_acquire) : 0;
   for_each_passed(pass_->data() + c.begin, c.begin, c.end, core, passed_, [&](std::size_t i) {
     const Event e = ev[i];
@@ -380,7 +378,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
       // about to match, match the last chunk nobody has claimed, while it
       // goes on (the helper would be idle once every chunk is matched, while
       // this thread still commits them).
-      for (ready = c.ready.load(std::memory_order_acquire); k >= ready && w != nullptr && match_from_back(*w);) {
+      for (ready = c.ready.load(std::memory_order_acquire); k >= ready && match_from_back(w);) {
         ready = c.ready.load(std::memory_order_acquire);
       }
     }
@@ -451,14 +449,13 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   const auto commit_all = [&] {
     for (std::size_t j = 0; j < nchunks; ++j) {
       Chunk& c = *chunks_[j];
-      commit_chunk(ev, c, !c.claim(), &window, core);
+      commit_chunk(ev, c, !c.claim(), window, core);
     }
   };
   const std::size_t helpers =
       n < options_.helper_min_events ? 0 : std::min<std::size_t>(static_cast<std::size_t>(threads_ - 1), nchunks - 1);
   if (helpers == 0) {  // one thread, or one chunk: nothing to hand over, no task to start
-    window.back = 0;
-    commit_all();
+    commit_all();  // every claim succeeds: no chunk is a worker's, none is matched from the back
     return;
   }
   // Helpers are a task per helper (a worker waiting in the arena takes it)

@@ -138,9 +138,9 @@ class TbbBackend final : public Backend {
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
   // by_worker: a worker claimed the chunk (its published verdicts are used).
-  // w: the open window (nullptr: no helper), whose unclaimed chunks the
-  // committer matches from the back while a helper's chunk is not ready.
-  void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window* w, TrackerCore& core);
+  // w: the window, whose unclaimed chunks the committer matches from the
+  // back while a helper's chunk is not ready.
+  void commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Window& w, TrackerCore& core);
   // Claims and matches the last unclaimed chunk of w; false if there is none.
   bool match_from_back(Window& w);
   MatchVerdict complete(const TrackerCore& core, const Event& e, const SnapVerdict& sv);
