@@ -19,18 +19,21 @@ int resolve_threads(int requested) {
   return requested > 0 ? requested : std::max(1, oneapi::tbb::info::default_concurrency());
 }
 
+// One event's packed verdict (VerdictCodes).
+using VerdictCode = std::int16_t;
+
 }  // namespace
 
 // One match task's events and results. A worker publishes its verdicts in
 // stream order through `ready` (release), so the committer can use the
 // prefix that is done and match the rest itself instead of waiting for a
 // thread the OS may have descheduled; `overtaken` then tells the worker to stop.
-// The verdicts are packed into 4 bytes each (VerdictCode): the committer
+// The verdicts are packed into 2 bytes each (VerdictCodes): the committer
 // reads them from the other core's cache, and with the 36-byte SnapVerdict
 // those transfers cost about as much as matching the events itself did.
 struct TbbBackend::Chunk {
   std::size_t begin = 0, end = 0;
-  std::vector<std::int32_t> codes;  // by event, valid for passed events below `ready`
+  std::vector<VerdictCode> codes;  // by event, valid for passed events below `ready`
   std::atomic<bool> claimed{false};
   bool claim() { return !claimed.exchange(true, std::memory_order_relaxed); }
   std::atomic<bool> overtaken{false};
@@ -45,27 +48,35 @@ constexpr std::size_t kPublishEvery = 64;
 // Events filtered ahead between two looks for a window to help (about 10 us).
 constexpr std::size_t kFilterSlice = 1024;
 
-// A SnapVerdict in 4 bytes, for what nearly every event gets: one line
+// A SnapVerdict in 2 bytes, for what nearly every event gets: one line
 // (its index, >= 0), nothing, two or more lines, or one cluster. Several
-// clusters are not packed: the committer matches such an event again.
-namespace VerdictCode {
+// clusters, and indices beyond the code's range, are not packed: the
+// committer matches such an event again.
+namespace VerdictCodes {
 constexpr std::int32_t kNothing = -1;
 constexpr std::int32_t kLines = -2;        // two or more lines: dropped
 constexpr std::int32_t kFirstCluster = -3;  // -3 - j: cluster j alone
-constexpr std::int32_t kRematch = std::numeric_limits<std::int32_t>::min();
+constexpr std::int32_t kRematch = std::numeric_limits<VerdictCode>::min();
+constexpr std::int32_t kMaxLine = std::numeric_limits<VerdictCode>::max();
+constexpr std::int32_t kMaxCluster = kFirstCluster - (kRematch + 1);
 
-std::int32_t pack(const SnapVerdict& v) {
-  if (v.line_matches == 1) return v.line;
-  if (v.line_matches >= 2) return kLines;
-  if (v.n_clusters == 0) return kNothing;
-  if (v.n_clusters == 1 && v.clusters[0] <= std::numeric_limits<std::int32_t>::max() + kFirstCluster) {
-    return kFirstCluster - v.clusters[0];
+VerdictCode pack(const SnapVerdict& v) {
+  std::int32_t code = kRematch;
+  if (v.line_matches == 1) {
+    if (v.line <= kMaxLine) code = v.line;
+  } else if (v.line_matches >= 2) {
+    code = kLines;
+  } else if (v.n_clusters == 0) {
+    code = kNothing;
+  } else if (v.n_clusters == 1 && v.clusters[0] <= kMaxCluster) {
+    code = kFirstCluster - v.clusters[0];
   }
-  return kRematch;
+  return static_cast<VerdictCode>(code);
 }
 
 // false for kRematch.
-bool unpack(std::int32_t code, SnapVerdict& v) {
+bool unpack(VerdictCode packed, SnapVerdict& v) {
+  const std::int32_t code = packed;
   v.line = -1;
   v.line_matches = 0;
   v.n_clusters = 0;
@@ -82,7 +93,7 @@ bool unpack(std::int32_t code, SnapVerdict& v) {
   }
   return true;
 }
-}  // namespace VerdictCode
+}  // namespace VerdictCodes
 
 }  // namespace
 
@@ -261,7 +272,7 @@ void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
     for (std::size_t j = 0; j < n; ++j) {
       SnapVerdict v;
       grid_.match(ev[c.begin + listed[j]], v);
-      c.codes[listed[j]] = VerdictCode::pack(v);
+      c.codes[listed[j]] = VerdictCodes::pack(v);
     }
     c.ready.store(to - c.begin, std::memory_order_release);
     if (c.overtaken.load(std::memory_order_relaxed)) return;
@@ -385,7 +396,7 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
     SnapVerdict sv;
     bool known = false;
     if (by_worker && k < ready) {
-      known = VerdictCode::unpack(c.codes[k], sv);
+      known = VerdictCodes::unpack(c.codes[k], sv);
     } else if (by_worker) {
       c.overtaken.store(true, std::memory_order_relaxed);
     }
