@@ -60,20 +60,29 @@ void MatchGrid::cover(const Region& r, std::int32_t object, std::vector<Hit>& ou
   const double by0 = std::max(r.y0, 0.0), by1 = std::min(r.y1, sensor_.height - 1.0);
   if (!(bx0 <= bx1 && by0 <= by1)) return;
   const double s = cell_px_;
-  const int cy0 = static_cast<int>(by0) / cell_px_, cy1 = static_cast<int>(by1) / cell_px_;
+  // Cells by table and the slab's bounds by one reciprocal: the divisions
+  // per row of cells were most of a build (which the tracking thread waits
+  // for at every tick). The reciprocal's rounding (an ulp) is far inside
+  // the one-px widening below.
+  const int cy0 = static_cast<int>(row_of_y_[static_cast<std::size_t>(by0)] / static_cast<std::uint32_t>(grid_w_));
+  const int cy1 = static_cast<int>(row_of_y_[static_cast<std::size_t>(by1)] / static_cast<std::uint32_t>(grid_w_));
+  const bool slab = std::fabs(r.ux) > 1e-6;
+  const double inv_ux = slab ? 1.0 / r.ux : 0.0;
   for (int cy = cy0; cy <= cy1; ++cy) {
     // The slab's x range over this row of cells, one px wider for rounding.
     double xa = bx0, xb = bx1;
-    if (std::fabs(r.ux) > 1e-6) {
+    if (slab) {
       const double ya = r.uy * std::max(by0, cy * s), yb = r.uy * std::min(by1, cy * s + s - 1);
-      double p = (r.lo - std::max(ya, yb)) / r.ux, q = (r.hi - std::min(ya, yb)) / r.ux;
+      double p = (r.lo - std::max(ya, yb)) * inv_ux, q = (r.hi - std::min(ya, yb)) * inv_ux;
       if (p > q) std::swap(p, q);
       xa = std::max(xa, p - 1.0);
       xb = std::min(xb, q + 1.0);
     }
     if (!(xa <= xb)) continue;
-    const int cx0 = static_cast<int>(xa) / cell_px_, cx1 = static_cast<int>(xb) / cell_px_;
-    for (int cx = cx0; cx <= cx1; ++cx) out.push_back({static_cast<std::uint32_t>(cy * grid_w_ + cx), object});
+    // bx0 <= xa <= xb <= bx1: columns of the sensor.
+    const std::uint32_t row = static_cast<std::uint32_t>(cy * grid_w_);
+    const std::uint32_t cx0 = column_of_x_[static_cast<std::size_t>(xa)], cx1 = column_of_x_[static_cast<std::size_t>(xb)];
+    for (std::uint32_t cx = cx0; cx <= cx1; ++cx) out.push_back({row + cx, object});
   }
 }
 
