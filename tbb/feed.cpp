@@ -3,6 +3,7 @@
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -13,6 +14,16 @@
 
 namespace pltrack {
 namespace {
+
+// A spin-wait hint to the core (the other hardware thread of the core, or
+// the power management, gets the cycles); nothing where none is known.
+inline void cpu_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
 
 // One batch in flight: decoded and filtered ahead, or being tracked.
 struct Slot {
@@ -45,14 +56,21 @@ class Ahead {
     }
     for (std::size_t made = 0;; ++made) {
       Slot* s = nullptr;
-      {
-        std::lock_guard<std::mutex> lock(m_);
-        if (made == limit || done_ || stop_ || produced_ >= released_ + kSlots) {
-          producing_ = false;
-          ready_.notify_all();
-          return true;
+      for (bool lingered = false;; lingered = true) {
+        {
+          std::lock_guard<std::mutex> lock(m_);
+          const bool full = produced_ >= released_ + kSlots;
+          if (made == limit || done_ || stop_ || (full && (lingered || limit == 1))) {
+            producing_ = false;
+            ready_.notify_all();
+            return true;
+          }
+          if (!full) {
+            s = &slots_[produced_ % kSlots];
+            break;
+          }
         }
-        s = &slots_[produced_ % kSlots];
+        linger();
       }
       // Outside the lock: the slot is this thread's until it is published.
       s->error = nullptr;
@@ -97,12 +115,14 @@ class Ahead {
   bool release() {
     std::lock_guard<std::mutex> lock(m_);
     ++released_;
+    released_hint_.store(released_, std::memory_order_relaxed);
     return !producing_ && !done_ && !stop_;
   }
 
   void stop() {
     std::lock_guard<std::mutex> lock(m_);
     stop_ = true;
+    stopping_.store(true, std::memory_order_relaxed);
   }
 
  private:
@@ -115,6 +135,32 @@ class Ahead {
   bool producing_ = false, done_ = false, stop_ = false;
   std::size_t produced_ = 0;  // batches published; slot produced_ % kSlots is filled next
   std::size_t released_ = 0;  // batches done with; slot released_ % kSlots is tracked next
+  // Read without the lock while lingering: released_, and stop_.
+  std::atomic<std::size_t> released_hint_{0};
+  std::atomic<bool> stopping_{false};
+
+  // The ring is full: helps windows the tracker opens (the ticks' per-line
+  // loops, match windows) until a slot is free or backend_.linger_polls()
+  // looks in a row found nothing; a worker asleep in the arena came late.
+  void linger() {
+    std::size_t produced = 0;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      produced = produced_;
+    }
+    for (std::size_t idle = 0; idle < backend_.linger_polls();) {
+      if (produced < released_hint_.load(std::memory_order_relaxed) + kSlots ||
+          stopping_.load(std::memory_order_relaxed)) {
+        return;
+      }
+      if (backend_.help_open_window()) {
+        idle = 0;
+      } else {
+        ++idle;
+        cpu_pause();
+      }
+    }
+  }
 };
 
 }  // namespace

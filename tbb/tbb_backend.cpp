@@ -301,10 +301,10 @@ bool TbbBackend::match_from_back(Window& w) {
   return true;
 }
 
-void TbbBackend::help_open_window() {
+bool TbbBackend::help_open_window() {
   // The common case: nothing open, two loads.
   if (open_window_.load(std::memory_order_relaxed) == nullptr && open_loop_.load(std::memory_order_relaxed) == nullptr) {
-    return;
+    return false;
   }
   // Counted in before a window is read: with_open closes the window, then
   // waits for the count, so a window read here is still open (seq_cst on
@@ -313,6 +313,7 @@ void TbbBackend::help_open_window() {
   if (Window* w = open_window_.load(std::memory_order_seq_cst)) help(*w);
   if (LoopWindow* l = open_loop_.load(std::memory_order_seq_cst)) help_loop(*l);
   helping_.fetch_sub(1, std::memory_order_seq_cst);
+  return true;
 }
 
 void TbbBackend::sync_fresh(const TrackerCore& core) {

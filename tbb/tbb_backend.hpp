@@ -55,6 +55,13 @@ struct TbbOptions {
   // leaves): the 60 s flight 4 % faster by wall time at the same CPU time,
   // dense-64 1 % (docs/tbb.md).
   std::uint64_t loop_min_work = 4096;
+  // With its ring of batches full, the worker that decodes and filters
+  // ahead (tbb/feed.cpp) keeps looking for a window to help, a pause
+  // between looks, until this many looks in a row found none (about 0.1 ms;
+  // each window it helps starts the count again), instead of going back to
+  // the arena at once: asleep there it came 15 us into the ticks' per-line
+  // loops on average, a third of a loop. 0: back at once.
+  std::size_t linger_polls = 2048;
 };
 
 struct TbbCounters {
@@ -85,6 +92,10 @@ class TbbBackend final : public Backend {
   // prepare() then takes `pass` instead of filtering. Batches must reach
   // filter_ahead() in stream order, each exactly once.
   void filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass);
+  // For the same driver, between its batches: helps the window open now,
+  // if any (as filter_ahead does between its slices); true if one was open.
+  bool help_open_window();
+  std::size_t linger_polls() const { return options_.linger_polls; }
   void use_verdicts(std::vector<std::uint8_t>* pass) { ahead_ = pass; }
 
  private:
@@ -114,7 +125,6 @@ class TbbBackend final : public Backend {
   // worker that filters ahead is the one that would help, and a microbatch
   // waiting for its matching (or a tick waiting for its per-line work) is
   // needed now, the filtered batch only later.
-  void help_open_window();
   // Opens a window for help_open_window(), runs `work` (which helps too),
   // then closes it: on return no helper is in the window or can enter it.
   template <class T, class Work>
