@@ -29,8 +29,33 @@ target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgC
 pkg_check_modules(HDF5 IMPORTED_TARGET GLOBAL hdf5)
 if(HDF5_FOUND)
   target_sources(pltrack_io PRIVATE hdf5_reader.cpp hdf5_writer.cpp)
-  target_link_libraries(pltrack_io PRIVATE PkgConfig::HDF5)
   target_compile_definitions(pltrack_io PUBLIC PLTRACK_HAVE_HDF5)
+  # Executables take Debian's static libhdf5.a where it is there: the shared
+  # libhdf5 brings about 30 more libraries (curl, gnutls, krb5, ldap, ...,
+  # for drivers we never use), whose loading and relocation were 6-7 ms of
+  # every process's start (`pltrack --version` 9 ms instead of 2; a tenth of
+  # the reference's dense-64 run is 29 ms) and made every lazily bound call
+  # search them all. The archive is not position-independent, so shared
+  # objects (the Python module) keep the shared library. Either way the same
+  # libhdf5 version and the same bytes.
+  find_library(PLTRACK_HDF5_STATIC NAMES libhdf5.a HINTS ${HDF5_LIBRARY_DIRS} NO_DEFAULT_PATH)
+  find_library(PLTRACK_SZ_LIBRARY NAMES sz)  # libaec's szip, which libhdf5.a calls
+  find_package(ZLIB)
+  set(PLTRACK_HDF5_STATIC_OK FALSE)
+  if(PLTRACK_HDF5_STATIC AND PLTRACK_SZ_LIBRARY AND ZLIB_FOUND)
+    set(PLTRACK_HDF5_STATIC_OK TRUE)
+  endif()
+  set(PLTRACK_HDF5_STATIC_OK ${PLTRACK_HDF5_STATIC_OK} PARENT_SCOPE)
+  if(PLTRACK_HDF5_STATIC_OK)
+    set(exe "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
+    target_include_directories(pltrack_io PRIVATE ${HDF5_INCLUDE_DIRS})
+    target_link_libraries(pltrack_io PRIVATE
+      "$<${exe}:${PLTRACK_HDF5_STATIC}>" "$<${exe}:${PLTRACK_SZ_LIBRARY}>" "$<${exe}:ZLIB::ZLIB>"
+      "$<${exe}:${CMAKE_DL_LIBS}>" "$<${exe}:m>" "$<$<NOT:${exe}>:PkgConfig::HDF5>")
+    message(STATUS "HDF5: executables link ${PLTRACK_HDF5_STATIC}")
+  else()
+    target_link_libraries(pltrack_io PRIVATE PkgConfig::HDF5)
+  endif()
 else()
   message(STATUS "libhdf5 not found (pkg-config hdf5): building without HDF5 support")
 endif()

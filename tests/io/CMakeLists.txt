@@ -14,5 +14,10 @@ pltrack_add_test(test_io
 if(TARGET PkgConfig::HDF5)
   # The tests build DSEC-style files with libhdf5 itself.
   target_sources(test_io PRIVATE test_hdf5.cpp)
-  target_link_libraries(test_io PRIVATE PkgConfig::HDF5)
+  if(PLTRACK_HDF5_STATIC_OK)
+    # The same copy of libhdf5 as pltrack_io's (io/CMakeLists.txt).
+    target_include_directories(test_io PRIVATE ${HDF5_INCLUDE_DIRS})
+  else()
+    target_link_libraries(test_io PRIVATE PkgConfig::HDF5)
+  endif()
 endif()
