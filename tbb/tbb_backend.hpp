@@ -92,8 +92,12 @@ class TbbBackend final : public Backend {
   // prepare() then takes `pass` instead of filtering. Batches must reach
   // filter_ahead() in stream order, each exactly once.
   void filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass);
-  // For the same driver, between its batches: helps the window open now,
-  // if any (as filter_ahead does between its slices); true if one was open.
+  // Helps the window open now, if any (a match window or the ticks' loop);
+  // true if one was open. filter_ahead calls it between two slices of its
+  // batch, the driver while its ring is full: the worker that filters
+  // ahead is the one that would help, and a microbatch waiting for its
+  // matching (or a tick waiting for its per-line work) is needed now, the
+  // filtered batch only later.
   bool help_open_window();
   std::size_t linger_polls() const { return options_.linger_polls; }
   void use_verdicts(std::vector<std::uint8_t>* pass) { ahead_ = pass; }
@@ -121,10 +125,6 @@ class TbbBackend final : public Backend {
   void help(Window& w);
   // The same for a loop window: claims blocks of lines and runs the body on them.
   static void help_loop(LoopWindow& w);
-  // Between two slices of filter_ahead: helps the open window, if any. The
-  // worker that filters ahead is the one that would help, and a microbatch
-  // waiting for its matching (or a tick waiting for its per-line work) is
-  // needed now, the filtered batch only later.
   // Opens a window for help_open_window(), runs `work` (which helps too),
   // then closes it: on return no helper is in the window or can enter it.
   template <class T, class Work>
