@@ -2,9 +2,12 @@
 # Whole-process runs of `pltrack track FILE --backend B --quiet` (no output
 # files), the reference and the tbb backend with 1 and 2 threads, taking
 # turns (round after round) so that all of them see the same machine load.
-# Prints per configuration the median and the best wall time, the median
-# CPU time (user + system) and the events/s of each, with the load average
-# before and after.
+# Prints per configuration the median and the best wall time (from the
+# clock in ns, not /usr/bin/time's 10 ms steps), the median CPU time (user +
+# system), the events/s of each, and its speed-up over the same build's
+# reference as the median of the per-round ratios (each round's two runs a
+# few seconds apart: the host's load changes less within a round than
+# between rounds), with the load average before and after.
 #
 #   scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads "1 2"] FILE...
 #   --baseline BIN: an older build's pltrack, its reference and tbb rows
@@ -42,21 +45,30 @@ for in in "$@"; do
     for k in "${!configs[@]}"; do
       bin="${configs[$k]%%|*}" args="${configs[$k]#*|}"
       # shellcheck disable=SC2086  # the arguments are several words
+      t0=$(date +%s%N)
       /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$bin" track "$in" --backend $args --quiet >/dev/null
-      read -r w u s <"$tmp/t"
-      echo "$w" >>"$tmp/wall.$k"
+      t1=$(date +%s%N)
+      read -r _ u s <"$tmp/t"
+      awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f\n", (b - a) / 1e9}' >>"$tmp/wall.$k"
       awk -v u="$u" -v s="$s" 'BEGIN {print u + s}' >>"$tmp/cpu.$k"
     done
   done
   echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
-  printf '| backend | wall s (median) | wall s (best) | CPU s (median) | M ev/s, median wall | M ev/s, best wall | M ev/s, CPU |\n'
-  printf '|---|---:|---:|---:|---:|---:|---:|\n'
+  printf '| backend | wall s (median) | wall s (best) | CPU s (median) | M ev/s, median wall | M ev/s, best wall | M ev/s, CPU | vs its reference, per round: median (quartiles) |\n'
+  printf '|---|---:|---:|---:|---:|---:|---:|---:|\n'
   for k in "${!configs[@]}"; do
     w=$(median <"$tmp/wall.$k") b=$(sort -g "$tmp/wall.$k" | head -1) c=$(median <"$tmp/cpu.$k")
     name="${configs[$k]#*|}"
-    [ "${configs[$k]%%|*}" = "$pl" ] || name="$name (baseline)"
-    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v name="$name" \
-      'BEGIN {printf "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6}'
-    rm -f "$tmp/wall.$k" "$tmp/cpu.$k"
+    ref=0  # the reference row of the same build: this build's first, the baseline's after
+    if [ "${configs[$k]%%|*}" != "$pl" ]; then
+      name="$name (baseline)"
+      ref=$((${#configs[@]} / 2))
+    fi
+    # shellcheck disable=SC2016  # awk's own variables
+    vs=$(paste "$tmp/wall.$ref" "$tmp/wall.$k" | awk '{print $1 / $2}' | sort -g |
+      awk '{v[NR] = $1} END {q3 = int(3 * NR / 4); if (q3 < 1) q3 = 1; printf "%.3fx (%.3f-%.3f)", v[int((NR + 1) / 2)], v[int(NR / 4) + 1], v[q3]}')
+    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v name="$name" -v vs="$vs" \
+      'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %s |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6, vs}'
   done
+  for k in "${!configs[@]}"; do rm -f "$tmp/wall.$k" "$tmp/cpu.$k"; done
 done
