@@ -7,5 +7,6 @@ if(TARGET pltrack_tbb)
       test_cli.cpp
       test_crossing.cpp
       test_parallel_loop.cpp
+      test_verdict_code.cpp
     LIBS pltrack_tbb pltrack_pipeline pltrack_sim)
 endif()
