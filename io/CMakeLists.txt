@@ -33,9 +33,8 @@ if(HDF5_FOUND)
   # Executables take Debian's static libhdf5.a where it is there: the shared
   # libhdf5 brings about 30 more libraries (curl, gnutls, krb5, ldap, ...,
   # for drivers we never use), whose loading and relocation were 6-7 ms of
-  # every process's start (`pltrack --version` 9 ms instead of 2; a tenth of
-  # the reference's dense-64 run is 29 ms) and made every lazily bound call
-  # search them all. The archive is not position-independent, so shared
+  # every process's start (`pltrack --version` 9 ms instead of 3) and made
+  # every lazily bound call search them all. The archive is not position-independent, so shared
   # objects (the Python module) keep the shared library. Either way the same
   # libhdf5 version and the same bytes.
   find_library(PLTRACK_HDF5_STATIC NAMES libhdf5.a HINTS ${HDF5_LIBRARY_DIRS} NO_DEFAULT_PATH)

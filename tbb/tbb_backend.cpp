@@ -25,7 +25,7 @@ int resolve_threads(int requested) {
 // stream order through `ready` (release), so the committer can use the
 // prefix that is done and match the rest itself instead of waiting for a
 // thread the OS may have descheduled; `overtaken` then tells the worker to stop.
-// The verdicts are packed into 2 bytes each (VerdictCodes): the committer
+// The verdicts are packed into 2 bytes each (tbb/verdict_code.hpp): the committer
 // reads them from the other core's cache, and with the 36-byte SnapVerdict
 // those transfers cost about as much as matching the events itself did.
 struct TbbBackend::Chunk {
