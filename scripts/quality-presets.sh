@@ -11,13 +11,19 @@
 #   SEEDS=3 SCENARIOS="reversal rope-yaw" JOBS=2 scripts/quality-presets.sh --print
 #   PRESETS=robust scripts/quality-presets.sh --print && scripts/quality-presets.sh --table
 #                                         # re-runs one preset, then tabulates both
+#   FIRST_SEED=11 MARK=quality-held-out scripts/quality-presets.sh
+#                                         # seeds 11-20 (never used for choosing a
+#                                         # parameter) into the "quality-held-out" table
 #
 # Everything is deterministic: the same code gives the same table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PLTRACK=${PLTRACK:-build/pltrack}
 OUT=${OUT:-out/presets}
-SEEDS=${SEEDS:-10}
+SEEDS=${SEEDS:-10}            # how many seeds
+FIRST_SEED=${FIRST_SEED:-1}   # from this one on
+MARK=${MARK:-quality-presets}  # the table goes between "<!-- $MARK:begin -->" and "<!-- $MARK:end -->"
+seeds() { seq "$FIRST_SEED" $((FIRST_SEED + SEEDS - 1)); }
 JOBS=${JOBS:-2}
 PRESETS=${PRESETS:-paper robust}
 SCENARIOS=${SCENARIOS:-powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn}
@@ -48,7 +54,7 @@ export -f one
 
 if [ "$TABLE_ONLY" = 0 ]; then
   for s in $SCENARIOS; do
-    for seed in $(seq 1 "$SEEDS"); do echo "$s $seed"; done
+    for seed in $(seeds); do echo "$s $seed"; done
   done | xargs -P "$JOBS" -n 2 bash -c 'one "$0" "$1"'
 fi
 
@@ -58,7 +64,7 @@ jget() { grep -o "\"$2\": [-0-9.a-z]*" "$1" | head -1 | sed 's/.*: //'; }
 # max says which end is the worst.
 stat() {
   local key=$1 p=$2 s=$3 mode=$4
-  for seed in $(seq 1 "$SEEDS"); do jget "$OUT/$s.$seed.$p.json" "$key"; done |
+  for seed in $(seeds); do jget "$OUT/$s.$seed.$p.json" "$key"; done |
     awk -v mode="$mode" -v fmt="$5" '{ v = $1 + 0; sum += v; n++; if (n == 1 || (mode == "max" ? v > w : v < w)) w = v }
       END { printf fmt " (" fmt ")", sum / n, w }'
 }
@@ -66,13 +72,13 @@ stat() {
 # Lifetime ratio with / without hibernation, per seed; mean (worst = min).
 ratio() {
   local p=$1
-  for seed in $(seq 1 "$SEEDS"); do
+  for seed in $(seeds); do
     echo "$(jget "$OUT/powerline-flight.$seed.$p.json" mean_lifetime_s) $(jget "$OUT/powerline-flight.$seed.$p.off.json" mean_lifetime_s)"
   done | awk '{ r = $2 > 0 ? $1 / $2 : 0; sum += r; n++; if (n == 1 || r < w) w = r } END { printf "%.1fx (%.1fx)", sum / n, w }'
 }
 
 table() {
-  echo "Every scenario at its defaults, seeds 1-$SEEDS, reference backend; each cell: mean over the"
+  echo "Every scenario at its defaults, seeds $FIRST_SEED-$((FIRST_SEED + SEEDS - 1)), reference backend; each cell: mean over the"
   echo "seeds (worst seed). IDs / line: distinct IDs per true line (on \`reversal\`: per edge);"
   echo "life: mean lifetime of all IDs; ratio (powerline-flight): mean lifetime with / without"
   echo "hibernation."
@@ -98,9 +104,10 @@ fi
 doc=docs/quality.md
 t=$(mktemp)
 table > "$t"
-awk -v tf="$t" '
-  /<!-- quality-presets:begin -->/ { print; while ((getline l < tf) > 0) print l; skip = 1; next }
-  /<!-- quality-presets:end -->/ { skip = 0 }
+grep -q "<!-- $MARK:begin -->" "$doc" || { echo "quality-presets: no <!-- $MARK:begin --> marker in $doc" >&2; rm -f "$t"; exit 1; }
+awk -v tf="$t" -v b="<!-- $MARK:begin -->" -v e="<!-- $MARK:end -->" '
+  $0 == b { print; while ((getline l < tf) > 0) print l; skip = 1; next }
+  $0 == e { skip = 0 }
   !skip { print }' "$doc" > "$doc.new"
 mv "$doc.new" "$doc"
 rm -f "$t"
