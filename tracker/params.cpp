@@ -114,6 +114,8 @@ const std::vector<Entry>& entries() {
       {"clutter_max_flank", &Params::clutter_max_flank, "extension: an initializing line whose sparser flank held more events per event of its own than this is not activated (0: off)", kLength, true},
       {"init_retry_us", &Params::init_retry_us, "extension: an initializing line that fails at the end of its period, with almost no flank events, stays initializing and is tested again at every check, up to this long (0: off)", kTime, true},
       {"init_retry_max_flank", &Params::init_retry_max_flank, "... its sparser flank held at most this many events per event of its own", kLength, true},
+      {"hibernation_scene_density", &Params::hibernation_scene_density, "extension: while the scene moves a line across itself slower than hibernation_scene_speed_px_s, it hibernates below this density (0: off)", {0, 1e6}, true},
+      {"hibernation_scene_speed_px_s", &Params::hibernation_scene_speed_px_s, "... that speed, px/s", kLength, true},
   };
   return table;
 }
@@ -228,6 +230,9 @@ Params preset_params(std::string_view name) {
     // Clutter: texture edges lie among texture events, on both sides.
     p.clutter_max_flank = 0.4;
     p.handover_scene_age_us = 3000000;
+    // Lines that the scene's motion stops moving across themselves (the
+    // turns of a wandering camera) hibernate before the trim cuts them apart.
+    p.hibernation_scene_density = 0.4;
     // init_retry_us stays off: on dense-64 it gains little coverage (0.748
     // to 0.757) and costs texture-clutter's held-out seeds spurious time
     // (mean 0.088 to 0.100, seed 6 0.125 to 0.200; docs/quality.md).

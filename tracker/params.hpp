@@ -145,6 +145,20 @@ struct Params {
   // 0: off (spec).
   Micros init_retry_us = 0;
   double init_retry_max_flank = 0.05;
+  // Lines the scene stops: an event camera sees a line only while it moves
+  // across itself. Where the scene's motion across a line slows (the turn
+  // of a wandering camera, or a camera moving along the line), the line's
+  // events fade, and the trim (§8.2) cuts them apart and deletes the line
+  // before the spec's density says to hibernate. While the scene's common
+  // motion (the estimate of handover_scene_motion, at the last check)
+  // moves a line across itself slower than hibernation_scene_speed_px_s,
+  // few events are what to expect: the line hibernates below
+  // hibernation_scene_density events per px (within hibernation_window_us)
+  // instead of hibernation_density, and wakes above it. 0: off (spec).
+  // Where the motion is unknown (fewer than three tracked lines), the
+  // spec's density holds.
+  double hibernation_scene_density = 0.0;
+  double hibernation_scene_speed_px_s = 30.0;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

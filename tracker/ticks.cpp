@@ -111,7 +111,16 @@ void TrackerCore::refresh(Micros now) {
     l.dirty = false;
     if (params_.hibernation && l.state != LineState::Initializing) {
       const double recent = static_cast<double>(l.events.count_after(recent_after));
-      const bool sparse = recent < params_.hibernation_density * l.fit.length;
+      double density = params_.hibernation_density;
+      if (params_.hibernation_scene_density > 0 && !scene_motion_.empty() && scene_motion_.back().known &&
+          now - scene_motion_.back().t <= params_.check_interval_us && l.geom.matchable) {
+        const SceneMotion& sm = scene_motion_.back();
+        const double cx = (sensor_.width - 1) / 2.0, cy = (sensor_.height - 1) / 2.0;
+        const Point2 m = line_midpoint(l.geom, now);
+        const double across = l.geom.ux * (sm.vx - sm.w * (m.y - cy)) + l.geom.uy * (sm.vy + sm.w * (m.x - cx));
+        if (std::fabs(across) * 1000.0 < params_.hibernation_scene_speed_px_s) density = params_.hibernation_scene_density;
+      }
+      const bool sparse = recent < density * l.fit.length;
       if (l.state == LineState::Active && sparse) {
         l.state = LineState::Hibernated;
         l.hibernation_start = now;
@@ -129,7 +138,9 @@ void TrackerCore::compact_clusters() {
 }
 
 void TrackerCore::check(Micros now) {
-  if (params_.id_handover && params_.handover_scene_motion) estimate_scene_motion(now);
+  if ((params_.id_handover && params_.handover_scene_motion) || params_.hibernation_scene_density > 0) {
+    estimate_scene_motion(now);
+  }
   check_clusters(now);
   check_lines(now);
   merge_lines(now);
