@@ -111,15 +111,10 @@ void TrackerCore::refresh(Micros now) {
     l.dirty = false;
     if (params_.hibernation && l.state != LineState::Initializing) {
       const double recent = static_cast<double>(l.events.count_after(recent_after));
-      double density = params_.hibernation_density;
-      if (params_.hibernation_scene_density > 0 && !scene_motion_.empty() && scene_motion_.back().known &&
-          now - scene_motion_.back().t <= params_.check_interval_us && l.geom.matchable) {
-        const SceneMotion& sm = scene_motion_.back();
-        const double cx = (sensor_.width - 1) / 2.0, cy = (sensor_.height - 1) / 2.0;
-        const Point2 m = line_midpoint(l.geom, now);
-        const double across = l.geom.ux * (sm.vx - sm.w * (m.y - cy)) + l.geom.uy * (sm.vy + sm.w * (m.x - cx));
-        if (std::fabs(across) * 1000.0 < params_.hibernation_scene_speed_px_s) density = params_.hibernation_scene_density;
-      }
+      // Extension (hibernation_scene_density): where the scene hardly moves
+      // the line across itself, few events are what to expect.
+      const bool scene_slow = params_.hibernation_scene_density > 0 && scene_slow_across(l, now);
+      const double density = scene_slow ? params_.hibernation_scene_density : params_.hibernation_density;
       const bool sparse = recent < density * l.fit.length;
       if (l.state == LineState::Active && sparse) {
         l.state = LineState::Hibernated;
@@ -131,6 +126,16 @@ void TrackerCore::refresh(Micros now) {
     l.geom = make_line_geom(l.fit, l.state, l.events.origin(), params_);
   });
   compact_clusters();
+}
+
+bool TrackerCore::scene_slow_across(const Line& l, Micros now) const {
+  if (scene_motion_.empty() || !l.geom.matchable) return false;
+  const SceneMotion& sm = scene_motion_.back();
+  if (!sm.known || now - sm.t > params_.check_interval_us) return false;
+  const double cx = (sensor_.width - 1) / 2.0, cy = (sensor_.height - 1) / 2.0;
+  const Point2 m = line_midpoint(l.geom, now);
+  const double across = l.geom.ux * (sm.vx - sm.w * (m.y - cy)) + l.geom.uy * (sm.vy + sm.w * (m.x - cx));  // px/ms
+  return std::fabs(across) * 1000.0 < params_.hibernation_scene_speed_px_s;
 }
 
 void TrackerCore::compact_clusters() {

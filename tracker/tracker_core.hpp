@@ -156,6 +156,10 @@ class TrackerCore {
   BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s, bool bridge = false) const;
   BinRun bridged_run(const Line& line, const Point2& m, Micros now, int max_empty, LineScratch& s) const;
   bool run_occupied(const BinRun& run, LineScratch& s) const;
+  // Whether the scene's common motion of the last check is known and moves
+  // the line across itself slower than hibernation_scene_speed_px_s (the
+  // motion model of estimate_scene_motion: u . (v + w J (m - c))).
+  bool scene_slow_across(const Line& l, Micros now) const;
   static void keep_run(Line& line, const BinRun& run, const LineScratch& s, KnownExtent& extent);
 
   SensorSize sensor_;
