@@ -37,7 +37,8 @@ TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserve
   motion_.max_turn_rad = params.motion_max_turn_deg * deg;
   motion_.max_shift_px = params.motion_max_shift_px;
   motion_.min_t = params.motion_min_t;
-  flanks_ = params.centre_correction || params.clutter_max_flank > 0 || params.init_retry_us > 0;
+  flanks_ = params.centre_correction || params.clutter_max_flank > 0 || params.init_retry_us > 0 ||
+            params.hibernated_max_flank > 0;
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 
@@ -74,8 +75,9 @@ void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
   }
 }
 
-// Extensions centre_correction, clutter_max_flank, init_retry_us: an event that matched no
-// line, counted beside every line whose band it misses by at most flank_px
+// Extensions centre_correction, clutter_max_flank, init_retry_us,
+// hibernated_max_flank: an event that matched no line, counted beside every
+// line whose band it misses by at most flank_px
 // (within the line's reach along it), on its side of the line's canonical
 // normal (the normal's sign follows the motion, the canonical one does not).
 // Lines with an ID only, unless the clutter rule or the initialization

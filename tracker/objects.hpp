@@ -27,8 +27,8 @@ struct Line {
   // Flanks (params.flank_px): the unmatched events beside the line since the
   // last check (for an INITIALIZING line: since its promotion), per side of
   // its canonical normal (count, sum of offsets), and the events it received
-  // meanwhile; and the shift of its reported midpoint along that normal
-  // (centre_correction).
+  // meanwhile (a HIBERNATED line's too: hibernated_max_flank); and the shift
+  // of its reported midpoint along that normal (centre_correction).
   double flank_n[2] = {0, 0};
   double flank_sum[2] = {0, 0};
   double own_n = 0;

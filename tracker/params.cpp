@@ -108,7 +108,7 @@ const std::vector<Entry>& entries() {
       {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
       {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
       {"bridge_crossings", &Params::bridge_crossings, "extension: the trim of an ACTIVE line bridges the gap where a line with an ID crosses it (both drop the events there)", kAny, true},
-      {"flank_px", &Params::flank_px, "... unmatched events up to this far beyond a line's band count as its flanks (centre_correction, clutter_max_flank)", kPositive, true},
+      {"flank_px", &Params::flank_px, "... unmatched events up to this far beyond a line's band count as its flanks (centre_correction, clutter_max_flank, init_retry_us, hibernated_max_flank)", kPositive, true},
       {"centre_correction", &Params::centre_correction, "extension: a line with flank events on one side only reports the middle of both edges (wide lines)", kAny, true},
       {"centre_min_ratio", &Params::centre_min_ratio, "... that side holds at least this many events per event of the line in the check interval", kPositive, true},
       {"clutter_max_flank", &Params::clutter_max_flank, "extension: an initializing line whose sparser flank held more events per event of its own than this is not activated (0: off)", kLength, true},
@@ -116,6 +116,8 @@ const std::vector<Entry>& entries() {
       {"init_retry_max_flank", &Params::init_retry_max_flank, "... its sparser flank held at most this many events per event of its own", kLength, true},
       {"hibernation_scene_density", &Params::hibernation_scene_density, "extension: while the scene moves a line across itself slower than hibernation_scene_speed_px_s, it hibernates below this density (0: off)", {0, 1e6}, true},
       {"hibernation_scene_speed_px_s", &Params::hibernation_scene_speed_px_s, "... that speed, px/s", kLength, true},
+      {"hibernated_max_flank", &Params::hibernated_max_flank, "extension: a hibernated line whose sparser flank held more events per event of its own than this in a check interval is deleted: texture moving under it (0: off)", kLength, true},
+      {"hibernated_min_flank", &Params::hibernated_min_flank, "... and at least this many events", kLength, true},
   };
   return table;
 }
@@ -233,6 +235,9 @@ Params preset_params(std::string_view name) {
     // Lines that the scene's motion stops moving across themselves (the
     // turns of a wandering camera) hibernate before the trim cuts them apart.
     p.hibernation_scene_density = 0.4;
+    // Texture that the tracker took for a line and that hibernated: the
+    // ground moving under it fires on both of its sides.
+    p.hibernated_max_flank = 0.5;
     // init_retry_us stays off: on dense-64 it gains little coverage (0.748
     // to 0.757) and costs texture-clutter's held-out seeds spurious time
     // (mean 0.088 to 0.100, seed 6 0.125 to 0.200; docs/quality.md).

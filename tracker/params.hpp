@@ -117,8 +117,9 @@ struct Params {
   bool bridge_crossings = false;
   // Unmatched events beside a line: a filtered event that matches no line
   // and lies at most this far beyond a line's band (line_add_distance_px),
-  // within its reach, is counted for that line, by side. Read by the two
-  // rules below (when both are off nothing is counted).
+  // within its reach, is counted for that line, by side. Read by the rules
+  // below (centre_correction, clutter_max_flank, init_retry_us,
+  // hibernated_max_flank; when all are off nothing is counted).
   double flank_px = 5.0;
   // Wide lines: the line band holds one edge of a line wider than about
   // 2 px; the other edge's events match nothing and lie beside it. A line
@@ -159,6 +160,19 @@ struct Params {
   // spec's density holds.
   double hibernation_scene_density = 0.0;
   double hibernation_scene_speed_px_s = 30.0;
+  // Texture under a hibernated line: a hibernated line stands still at its
+  // last place. Where it was texture (a stroke or an edge of the ground that
+  // the tracker took for a line), the ground moving on fires inside its band
+  // and on both sides of it alike, and the line wakes again and again; a
+  // true line that moves on fires on one side of it only. A HIBERNATED line
+  // whose sparser flank (flank_px) held more than hibernated_max_flank
+  // events per event of its own in a check interval, and at least
+  // hibernated_min_flank, is deleted. Not while the scene's motion is slow
+  // across the line (hibernation_scene_density's test): at the turns of a
+  // wandering camera in a dense scene the lines around fire on both sides
+  // of a still line. 0: off (spec).
+  double hibernated_max_flank = 0.0;
+  double hibernated_min_flank = 5.0;
 
   // Throws std::invalid_argument naming the parameter if a value is out of range.
   void validate() const;

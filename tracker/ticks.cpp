@@ -128,6 +128,14 @@ void TrackerCore::refresh(Micros now) {
   compact_clusters();
 }
 
+// Extension (hibernated_max_flank): the flank events of the check interval
+// that ends now lie on both sides of the still line, as many as its own.
+bool TrackerCore::texture_under(const Line& l, Micros now) const {
+  if (!(params_.hibernated_max_flank > 0) || scene_slow_across(l, now)) return false;
+  const double lo = std::min(l.flank_n[0], l.flank_n[1]);
+  return lo >= params_.hibernated_min_flank && lo > params_.hibernated_max_flank * std::max(l.own_n, 1.0);
+}
+
 bool TrackerCore::scene_slow_across(const Line& l, Micros now) const {
   if (scene_motion_.empty() || !l.geom.matchable) return false;
   const SceneMotion& sm = scene_motion_.back();
@@ -355,7 +363,7 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
     remove = now - l.last_event_t > params_.line_deletion_age_us || l.fit.length < params_.line_min_length_px;
   }
   if (!remove && l.state == LineState::Hibernated) {
-    remove = now - l.hibernation_start > params_.max_hibernation_us;
+    remove = now - l.hibernation_start > params_.max_hibernation_us || texture_under(l, now);
   }
   if (!remove) {
     const Point2 m = line_midpoint(l.geom, now);

@@ -160,6 +160,9 @@ class TrackerCore {
   // the line across itself slower than hibernation_scene_speed_px_s (the
   // motion model of estimate_scene_motion: u . (v + w J (m - c))).
   bool scene_slow_across(const Line& l, Micros now) const;
+  // Whether a hibernated line's flanks say that texture moves under it
+  // (hibernated_max_flank; the counts of the check interval ending now).
+  bool texture_under(const Line& l, Micros now) const;
   static void keep_run(Line& line, const BinRun& run, const LineScratch& s, KnownExtent& extent);
 
   SensorSize sensor_;
@@ -171,7 +174,7 @@ class TrackerCore {
   MergeRule merge_rule_;
   int trim_max_empty_;
   MotionModel motion_;
-  bool flanks_ = false;  // centre_correction, clutter_max_flank or init_retry_us: count flank events
+  bool flanks_ = false;  // centre_correction, clutter_max_flank, init_retry_us or hibernated_max_flank: count flank events
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;

@@ -13,6 +13,7 @@
 #include "sim/evaluate.hpp"
 #include "sim/sim_run.hpp"
 #include "sim/vec2.hpp"
+#include "tests/support/cli.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace pltrack::sim {
@@ -191,6 +192,47 @@ TEST_F(PresetQuality, TextureEdgesBecomeFewerTracksWithTheFlankRule) {
   EXPECT_LE(robust.spurious_fraction, 0.05);
   EXPECT_GT(without.spurious_fraction, 0.1) << without.json({});
   EXPECT_LT(robust.spurious_fraction, 0.5 * without.spurious_fraction);
+}
+
+// Texture strokes that pass the flank rule at initialization become lines
+// that later hibernate and wake on the texture moving under them, again and
+// again, for seconds. A hibernated line stands still, so the texture fires
+// on both of its sides: the robust preset deletes it then
+// (hibernated_max_flank). Seeds chosen among 21-40 (the rule's values were
+// set on seeds 1-20) where it matters; each stream simulated once.
+TEST_F(PresetQuality, TextureUnderAHibernatedLineEndsIt) {
+  double with = 0, without = 0;
+  for (const std::uint64_t seed : {24, 25}) {
+    pltrack::test::TempDir tmp;
+    SimRunOptions o;
+    o.scenario = "texture-clutter";
+    o.seed = seed;
+    o.events_path = tmp.file("s.bin");
+    o.truth_path = tmp.file("truth.csv");
+    simulate_files(o);
+    const std::vector<TruthRow> truth = read_truth_csv(o.truth_path);
+    for (const bool rule : {true, false}) {
+      TrackOptions t;
+      t.input = o.events_path;
+      t.params = preset_params("robust");
+      if (!rule) set_param(t.params, "hibernated_max_flank", "0");
+      t.tracks_path = tmp.file("tracks.csv");
+      run_track(t);
+      const Quality q = evaluate(read_tracks_csv(t.tracks_path), truth, {});
+      EXPECT_GE(q.coverage, 0.98) << "seed " << seed << (rule ? "" : " without the rule") << ": " << q.json({});
+      if (rule) {  // the rule reads counts of the sequential commit: the tbb backend gives the same bytes
+        TrackOptions b = t;
+        b.backend = "tbb";
+        b.tracks_path = tmp.file("tracks-tbb.csv");
+        run_track(b);
+        EXPECT_EQ(pltrack::test::read_file(b.tracks_path), pltrack::test::read_file(t.tracks_path)) << "seed " << seed;
+      }
+      (rule ? with : without) += q.spurious_fraction / 2;
+    }
+  }
+  // Measured when written: spurious track time 0.076 with the rule, 0.139 without.
+  EXPECT_LT(with, 0.75 * without) << "with " << with << ", without " << without;
+  EXPECT_LE(with, 0.1);
 }
 
 // The rope is 3 px wide: the 1.8 px line band holds one of its edges, and
