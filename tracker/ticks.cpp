@@ -26,6 +26,13 @@ std::uint64_t events_of(const std::vector<Line>& lines) {
   return n;
 }
 
+// The sparser of a line's two flank counts (Line::flank_n), and whether it
+// exceeds `per_own` events per event of the line's own (at least one): the
+// flank rules' common test (clutter_max_flank, init_retry_max_flank,
+// hibernated_max_flank).
+double sparser_flank(const Line& l) { return std::min(l.flank_n[0], l.flank_n[1]); }
+bool sparser_flank_above(const Line& l, double per_own) { return sparser_flank(l) > per_own * std::max(l.own_n, 1.0); }
+
 }  // namespace
 
 void TrackerCore::set_parallel_loop(ParallelLoop* loop) {
@@ -132,8 +139,7 @@ void TrackerCore::refresh(Micros now) {
 // that ends now lie on both sides of the still line, as many as its own.
 bool TrackerCore::texture_under(const Line& l, Micros now) const {
   if (!(params_.hibernated_max_flank > 0) || scene_slow_across(l, now)) return false;
-  const double lo = std::min(l.flank_n[0], l.flank_n[1]);
-  return lo >= params_.hibernated_min_flank && lo > params_.hibernated_max_flank * std::max(l.own_n, 1.0);
+  return sparser_flank(l) >= params_.hibernated_min_flank && sparser_flank_above(l, params_.hibernated_max_flank);
 }
 
 bool TrackerCore::scene_slow_across(const Line& l, Micros now) const {
@@ -343,14 +349,13 @@ TrackerCore::LineCheck TrackerCore::check_line(Line& l, Micros now, LineScratch&
     const BinRun run = connected_run(l, now, params_.init_max_empty_bins, s);
     // Extension (clutter_max_flank): flank events on both sides of it, over
     // its initialization, as many as its own: it lies in texture.
-    const bool clear = !(params_.clutter_max_flank > 0) ||
-                       std::min(l.flank_n[0], l.flank_n[1]) <= params_.clutter_max_flank * std::max(l.own_n, 1.0);
+    const bool clear = !(params_.clutter_max_flank > 0) || !sparser_flank_above(l, params_.clutter_max_flank);
     if (static_cast<double>(run.bins()) * params_.bin_px >= params_.init_min_length_px && clear && run_occupied(run, s)) {
       keep_run(l, run, s, extent);
       l.state = LineState::Active;
       became_active = true;
     } else if (params_.init_retry_us > 0 && now - l.promotion_t < params_.init_period_us + params_.init_retry_us &&
-               std::min(l.flank_n[0], l.flank_n[1]) <= params_.init_retry_max_flank * std::max(l.own_n, 1.0)) {
+               !sparser_flank_above(l, params_.init_retry_max_flank)) {
       // Extension (init_retry_us): it failed a test, but almost nothing
       // lies beside it on its sparser side (no texture): it stays
       // INITIALIZING and is tested again at the next checks.
