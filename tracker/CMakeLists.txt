@@ -9,10 +9,22 @@ add_library(pltrack_tracker
   chain.cpp
   runs.cpp
   objects.cpp
-  motion.cpp
   commit.cpp
   ticks.cpp
+  line_checks.cpp
+  line_ids.cpp
   tracker.cpp
+  # Beyond the spec (preset robust): one file per rule, called through the
+  # hooks of extensions/extensions.hpp.
+  extensions/extensions.cpp
+  extensions/flanks.cpp
+  extensions/centre_correction.cpp
+  extensions/occupancy.cpp
+  extensions/crossings.cpp
+  extensions/scene_motion.cpp
+  extensions/id_handover.cpp
+  extensions/birth_join.cpp
+  extensions/motion_model.cpp
 )
 target_include_directories(pltrack_tracker PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_tracker PUBLIC pltrack_core Eigen3::Eigen)

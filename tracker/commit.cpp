@@ -20,25 +20,28 @@ const char* label_name(Label l) {
   return "?";
 }
 
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The parameters, checked before anything is derived from them.
+const Params& validated(const Params& p) {
+  p.validate();
+  return p;
+}
+
+MergeRule merge_rule_of(const Params& p) {
+  return {std::cos(p.line_merge_angle_deg * kDeg), p.line_merge_distance_px, p.line_merge_gap_px};
+}
+
+}  // namespace
+
 TrackerCore::TrackerCore(SensorSize sensor, const Params& params, TrackerObserver* observer)
-    : sensor_(sensor), params_(params), observer_(observer),
+    : sensor_(sensor), params_(validated(params)), observer_(observer),
       label_observer_(observer && observer->wants_labels() ? observer : nullptr), chain_params_(ChainParams::from(params)),
-      unassigned_(sensor) {
-  params_.validate();
-  const double deg = std::numbers::pi / 180.0;
-  cos_cluster_merge_ = std::cos(params.cluster_merge_angle_deg * deg);
-  merge_rule_ = {std::cos(params.line_merge_angle_deg * deg), params.line_merge_distance_px, params.line_merge_gap_px};
-  trim_max_empty_ = static_cast<int>(std::floor(params.trim_gap_px / params.bin_px));
-  cos_handover_ = std::cos(params.handover_angle_deg * deg);
-  motion_.rotation = params.motion_rotation;
-  motion_.acceleration = params.motion_acceleration;
-  motion_.min_events = params.motion_min_events;
-  motion_.min_span_us = params.motion_min_span_us;
-  motion_.max_turn_rad = params.motion_max_turn_deg * deg;
-  motion_.max_shift_px = params.motion_max_shift_px;
-  motion_.min_t = params.motion_min_t;
-  flanks_ = params.centre_correction || params.clutter_max_flank > 0 || params.init_retry_us > 0 ||
-            params.hibernated_max_flank > 0;
+      cos_cluster_merge_(std::cos(params.cluster_merge_angle_deg * kDeg)), merge_rule_(merge_rule_of(params)),
+      trim_max_empty_(static_cast<int>(std::floor(params.trim_gap_px / params.bin_px))), unassigned_(sensor),
+      ext_(sensor, params, merge_rule_) {
   chain_.reserve(static_cast<std::size_t>(params.chain_max_events));
 }
 
@@ -66,37 +69,12 @@ void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
   } else if (v.line_matches >= 2) {
     label(Label::Dropped, -1);  // ambiguous: joins nothing, not stored as unassigned
   } else {
-    if (flanks_) note_flank(e);
+    ext_.on_unmatched_event(e, lines_);
     if (v.n_clusters > 0) {
       join_clusters(e, v);
     } else {
       grow_cluster(e);
     }
-  }
-}
-
-// Extensions centre_correction, clutter_max_flank, init_retry_us,
-// hibernated_max_flank: an event that matched no line, counted beside every
-// line whose band it misses by at most flank_px
-// (within the line's reach along it), on its side of the line's canonical
-// normal (the normal's sign follows the motion, the canonical one does not).
-// Lines with an ID only, unless the clutter rule or the initialization
-// retry also needs the INITIALIZING ones.
-void TrackerCore::note_flank(const Event& e) {
-  const double flank = params_.line_add_distance_px + params_.flank_px;
-  const bool all = params_.clutter_max_flank > 0 || params_.init_retry_us > 0;
-  for (Line& l : lines_) {
-    if ((l.id < 0 && !all) || !l.geom.matchable) continue;
-    const Point2 m = line_midpoint(l.geom, e.t);
-    const double ex = e.x - m.x, ey = e.y - m.y;
-    const bool flip = l.geom.uy < 0 || (l.geom.uy == 0 && l.geom.ux < 0);
-    const double a = (flip ? -1.0 : 1.0) * (l.geom.ux * ex + l.geom.uy * ey);
-    const double abs_a = a < 0 ? -a : a;
-    if (!(abs_a >= params_.line_add_distance_px && abs_a < flank)) continue;
-    if (!(ex * ex + ey * ey < l.geom.reach * l.geom.reach)) continue;
-    const int side = a < 0 ? 0 : 1;
-    l.flank_n[side] += 1;
-    l.flank_sum[side] += a;
   }
 }
 
@@ -109,7 +87,7 @@ void TrackerCore::join_line(int index, const Event& e) {
   l.events.push_back_unsummed({e.t, static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y)});
   l.last_event_t = e.t;
   l.dirty = true;
-  if (flanks_) l.own_n += 1;
+  ext_.on_line_event(l);
   label(Label::Line, l.key);
 }
 
@@ -166,32 +144,12 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
         measure_extent(sa, a.events);
         if (!lines_end_to_end(sa, b, merge_rule_)) continue;
       }
-      a.events.merge_from(c.events);
-      a.last_event_t = t;
-      a.dirty = true;
-      c.events = EventSet();
-      ++counts_.promotions_merged;
+      absorb_promotion(a, c, t);
       return;
     }
-    if (params_.birth_join_distance_px > 0) {
-      // A duplicate in the making: after a reversal the old line's model
-      // overshoots the edge, and the edge's events start a second line
-      // beside it. Joining gives the old line the edge's events back, so
-      // its next fit follows the edge and it keeps its ID.
-      const MergeRule band{merge_rule_.cos_angle, params_.birth_join_distance_px, merge_rule_.max_gap};
-      for (Line& a : lines_) {
-        if (a.fit.degenerate || a.state == LineState::Initializing) continue;
-        const LineShape sa = line_shape(a, t);
-        if (!lines_aligned(sa, b, band) || !lines_overlap(sa, b)) continue;
-        const double dv = (fresh.geom.mvx - a.geom.mvx) * sa.ux + (fresh.geom.mvy - a.geom.mvy) * sa.uy;  // px/ms
-        if (std::fabs(dv) * 1000.0 < params_.birth_join_min_dv_px_s) continue;
-        a.events.merge_from(c.events);
-        a.last_event_t = t;
-        a.dirty = true;
-        c.events = EventSet();
-        ++counts_.promotions_merged;
-        return;
-      }
+    if (Line* a = ext_.birth_join(fresh, b, lines_, t)) {
+      absorb_promotion(*a, c, t);
+      return;
     }
   }
   fresh.key = next_line_key_++;
@@ -199,6 +157,16 @@ void TrackerCore::try_promotion(int cluster_index, Micros t) {
   c.events = EventSet();
   lines_.push_back(std::move(fresh));
   ++counts_.lines_created;
+}
+
+// A promotion that an existing line takes: the line receives the cluster's
+// events at once (its fit waits for the next refit tick).
+void TrackerCore::absorb_promotion(Line& into, Cluster& c, Micros t) {
+  into.events.merge_from(c.events);
+  into.last_event_t = t;
+  into.dirty = true;
+  c.events = EventSet();
+  ++counts_.promotions_merged;
 }
 
 void TrackerCore::grow_cluster(const Event& e) {

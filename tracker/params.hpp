@@ -65,10 +65,11 @@ struct Params {
   // §10 output
   bool output_initializing = false;
 
-  // Extensions beyond the spec (docs/algorithm.md, "Presets"). The values
-  // here are the spec's behaviour (preset `paper`); preset `robust` turns
-  // them on. Each is host-side (commit / ticks), so the backends' verdicts
-  // and kernels are untouched.
+  // Extensions beyond the spec (docs/algorithm.md, "Presets"; each rule in
+  // its own file of tracker/extensions/, which names the parameters it
+  // reads). The values here are the spec's behaviour (preset `paper`);
+  // preset `robust` turns them on. Each is host-side (commit / ticks), so
+  // the backends' verdicts and kernels are untouched.
   // ID hand-over: a line that becomes ACTIVE inherits the ID of a line lost
   // recently (deleted, or stale: without events) that it continues:
   // directions within the angle, and its position, predicted back to the
@@ -94,7 +95,7 @@ struct Params {
   // least this (a reversal or a turn; a neighbour moving alike is a
   // separate line). 0: any.
   double birth_join_min_dv_px_s = 0.0;
-  // Motion model (tracker/motion.hpp): after each plane fit of an ACTIVE or
+  // Motion model (tracker/extensions/motion_model.hpp): after each plane fit of an ACTIVE or
   // INITIALIZING line, fit the angle's rate (rotation) and the acceleration
   // across the line to the events' offsets, and move the fit to its
   // prediction for the middle of the next refit interval. Off: the spec's

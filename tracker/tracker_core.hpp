@@ -1,18 +1,23 @@
 // The tracker's state and everything that changes it, in one place: the
-// sequential commit of each event's verdicts (spec §4-§6, §9) and the ticks
-// of the time grid (spec §2, §7, §8). Both backends drive this same object;
-// they differ only in how they compute the verdicts (filter pass, matching
-// lines and clusters), so identical verdicts give identical output.
+// sequential commit of each event's verdicts (spec §4-§6, §9; commit.cpp)
+// and the ticks of the time grid (spec §2, §7, §8; ticks.cpp,
+// line_checks.cpp, line_ids.cpp). Every backend drives this same object; they differ
+// only in how they compute the verdicts (filter pass, matching lines and
+// clusters), so identical verdicts give identical output. The class is the
+// spec's tracker: what goes beyond the spec (preset robust) is called
+// through the hooks of `Extensions` (tracker/extensions/) and keeps its
+// state there and in `Line::ext`.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <vector>
 
-#include "tracker/chain.hpp"
-#include "tracker/line_merge.hpp"
 #include "core/events.hpp"
-#include "tracker/motion.hpp"
+#include "tracker/chain.hpp"
+#include "tracker/extensions/extensions.hpp"
+#include "tracker/line_merge.hpp"
+#include "tracker/line_scratch.hpp"
 #include "tracker/objects.hpp"
 #include "tracker/parallel_loop.hpp"
 #include "tracker/params.hpp"
@@ -109,34 +114,23 @@ class TrackerCore {
   void set_parallel_loop(ParallelLoop* loop);
 
  private:
+  // commit.cpp
   void label(Label l, std::int64_t object);
   void join_line(int index, const Event& e);
   void join_clusters(const Event& e, const MatchVerdict& v);
   void try_promotion(int cluster_index, Micros t);
+  void absorb_promotion(Line& into, Cluster& c, Micros t);
   void grow_cluster(const Event& e);
-  void note_flank(const Event& e);
-  void update_flanks(Micros now);
 
+  // ticks.cpp: the grid and the order of a check's steps
   void run_tick(Micros t);
   void refresh(Micros now);
   void check(Micros now);
   void check_clusters(Micros now);
-  void check_lines(Micros now);
-  void merge_lines(Micros now);
-  void assign_ids(Micros now);
-  void remember_lost(const Line& l, Micros now);
-  std::int64_t take_handover_id(const Line& fresh, Micros now, std::vector<bool>& taken);
-  void emit_tracks(Micros now);
   void compact_clusters();
-  void remove_lines(const std::vector<bool>& remove);
-  // Scratch of the per-line tick work, one per ParallelLoop slot.
-  struct LineScratch {
-    std::vector<std::int64_t> bins;  // of a line's events, in time order (connected_run)
-    std::vector<std::int64_t> runs;
-    std::vector<bool> occupied;  // run_occupied
-    std::size_t own_bins = 0;    // bins[0, own_bins): the line's events; after them: bridged crossings
-    std::vector<double> along;   // the events' projections, px along the line from m(now) (connected_run)
-  };
+  void emit_tracks(Micros now);
+  // line_checks.cpp: §8.2, each line on its own, then the removals
+  void check_lines(Micros now);
   // A line's extent along its direction (LineShape::lo, hi) as the check
   // found it, for the merge step of the same check tick: the trim projects
   // every event onto the line exactly as measure_extent does, so the merge
@@ -145,25 +139,21 @@ class TrackerCore {
     bool known = false;
     double lo = 0, hi = 0;
   };
+  // The per-line part of check_lines: may touch only `line` and `s`.
+  enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
+  LineCheck check_line(Line& line, Micros now, LineScratch& s, KnownExtent& extent) const;
+  BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s, bool bridge = false) const;
+  static void keep_run(Line& line, const BinRun& run, const LineScratch& s, KnownExtent& extent);
+  // line_ids.cpp: §8.3 merging, §8.4 IDs
+  void merge_lines(Micros now);
+  void assign_ids(Micros now);
+  void remove_lines(const std::vector<bool>& remove);
+
   // Calls body(scratch, i) for every line i, through the loop when one is set
   // and `work` (about the events the calls visit) is worth the hand-over.
   void each_line(std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
   // The same for every i in [0, n), for loops over lines and then clusters.
   void each_index(std::size_t n, std::uint64_t work, const std::function<void(LineScratch&, std::size_t)>& body);
-  // The per-line part of check_lines: may touch only `line` and `s`.
-  enum class LineCheck : std::uint8_t { Keep, Remove, RemoveDegenerate };
-  LineCheck check_line(Line& line, Micros now, LineScratch& s, KnownExtent& extent) const;
-  BinRun connected_run(const Line& line, Micros now, int max_empty, LineScratch& s, bool bridge = false) const;
-  BinRun bridged_run(const Line& line, const Point2& m, Micros now, int max_empty, LineScratch& s) const;
-  bool run_occupied(const BinRun& run, LineScratch& s) const;
-  // Whether the scene's common motion of the last check is known and moves
-  // the line across itself slower than hibernation_scene_speed_px_s (the
-  // motion model of estimate_scene_motion: u . (v + w J (m - c))).
-  bool scene_slow_across(const Line& l, Micros now) const;
-  // Whether a hibernated line's flanks say that texture moves under it
-  // (hibernated_max_flank; the counts of the check interval ending now).
-  bool texture_under(const Line& l, Micros now) const;
-  static void keep_run(Line& line, const BinRun& run, const LineScratch& s, KnownExtent& extent);
 
   SensorSize sensor_;
   Params params_;
@@ -173,40 +163,9 @@ class TrackerCore {
   double cos_cluster_merge_;
   MergeRule merge_rule_;
   int trim_max_empty_;
-  MotionModel motion_;
-  bool flanks_ = false;  // centre_correction, clutter_max_flank, init_retry_us or hibernated_max_flank: count flank events
 
   std::vector<Line> lines_;
   std::vector<Cluster> clusters_;
-  // Lines with an ID deleted at a check, kept for the ID hand-over
-  // (params.id_handover) for handover_age_us: where the line was at its last
-  // event, in the motion model it had then.
-  struct LostLine {
-    std::int64_t id = -1;
-    Point2 at;              // midpoint at last_event_t
-    double dx = 1, dy = 0;  // unit direction
-    double ux = 0, uy = 1;  // unit normal
-    double length = 0;
-    Micros last_event_t = 0;
-    Micros lost_t = 0;
-    Line::Snap snap;  // handover_scene_motion: what is carried by the scene's motion
-  };
-  std::vector<LostLine> lost_;
-  // The scene's common motion (handover_scene_motion), estimated at every
-  // check tick for the interval that ends there: image velocity
-  // (vx, vy) px/ms and roll rate w rad/ms about the image centre.
-  struct SceneMotion {
-    Micros t = 0;  // the check tick; the estimate holds for (previous tick, t]
-    double vx = 0, vy = 0, w = 0;
-    bool known = false;  // enough tracked lines to tell
-  };
-  std::vector<SceneMotion> scene_motion_;  // oldest first, as far back as a lost line may need
-  void estimate_scene_motion(Micros now);
-  // A lost line carried from its last event to `now` by the scene motion.
-  // false when the motion is not known over the whole time (too few
-  // tracked lines at some check in between: a pause, or before the history).
-  bool carry_lost(const LostLine& d, Micros now, Point2& at, double& dx, double& dy) const;
-  double cos_handover_ = 1;
   UnassignedSurface unassigned_;
   std::int64_t next_line_key_ = 0;
   std::int64_t next_cluster_key_ = 0;
@@ -217,6 +176,8 @@ class TrackerCore {
   Micros next_tick_ = 0;
   std::uint64_t epoch_ = 0;
   CoreCounts counts_;
+
+  Extensions ext_;  // beyond the spec: every hook is a no-op with Params{}
 
   ParallelLoop* loop_ = nullptr;
 

@@ -10,5 +10,15 @@ pltrack_add_test(test_tracker
     test_cli.cpp
     test_match_index.cpp
     test_parallel_loop.cpp
-    test_extensions.cpp
+    extensions/test_extensions_off.cpp
+    extensions/test_flanks.cpp
+    extensions/test_centre_correction.cpp
+    extensions/test_occupancy.cpp
+    extensions/test_init_retry.cpp
+    extensions/test_crossings.cpp
+    extensions/test_scene_motion.cpp
+    extensions/test_texture_under.cpp
+    extensions/test_id_handover.cpp
+    extensions/test_birth_join.cpp
+    extensions/test_motion_model.cpp
   LIBS pltrack_pipeline pltrack_sim)

@@ -1,8 +1,11 @@
-#include "tracker/motion.hpp"
+#include "tracker/extensions/motion_model.hpp"
 
 #include <cmath>
 
+#include <numbers>
+
 #include "tracker/match.hpp"
+#include "tracker/params.hpp"
 
 namespace pltrack {
 namespace {
@@ -45,6 +48,18 @@ bool solve_copy(const double A[4][4], const double b[4], int k, double z[4]) {
 }
 
 }  // namespace
+
+MotionModel MotionModel::from(const Params& p) {
+  MotionModel m;
+  m.rotation = p.motion_rotation;
+  m.acceleration = p.motion_acceleration;
+  m.min_events = p.motion_min_events;
+  m.min_span_us = p.motion_min_span_us;
+  m.max_turn_rad = p.motion_max_turn_deg * (std::numbers::pi / 180.0);
+  m.max_shift_px = p.motion_max_shift_px;
+  m.min_t = p.motion_min_t;
+  return m;
+}
 
 PlaneFit predict_motion(const PlaneFit& fit, const EventSet& events, Micros at, const MotionModel& model) {
   if (!model.on() || fit.degenerate || static_cast<int>(events.size()) < model.min_events) return fit;

@@ -1,21 +1,16 @@
-// The extensions of the robust preset that act in the checks and the
-// geometry refresh (docs/algorithm.md, "Presets"): the motion model, clutter
-// rejection at initialization and crossings in the trim. Each test shows
-// the rule on both sides, and that the spec's behaviour (the paper preset)
-// is what the parameters' defaults give.
+// Extension motion_rotation / motion_acceleration (tracker/extensions/
+// motion_model.hpp): the model follows a turning or braking line that the
+// spec's constant-velocity plane lags behind, and leaves a line that does
+// neither as the plane fit has it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "core_fixture.hpp"
-#include "tracker/motion.hpp"
+#include "tracker/extensions/motion_model.hpp"
 
 namespace pltrack {
 namespace {
-
-using test::CoreTest;
-using test::still_segment;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -96,81 +91,6 @@ TEST(MotionModel, InsignificantTermsAreLeftOut) {
   EXPECT_NEAR(angle_of(moved), angle_of(plane), 1e-9);
   EXPECT_NEAR(offset_to(moved, 52500, plane.gx + (52.5 - plane.gt_ms) * plane.vx, plane.gy + (52.5 - plane.gt_ms) * plane.vy),
               0.0, 0.05);
-}
-
-// A still dotted horizontal line at y = 150: every third pixel, so a third
-// of the 2 px bins is empty, never two in a row (connected for the spec).
-std::vector<PointEvent> dotted(int x0, int x1, Micros t0) {
-  std::vector<PointEvent> out;
-  for (const PointEvent& e : still_segment(x0, 150, x1, 150, t0)) {
-    if (e.x % 3 == 0) out.push_back(e);
-  }
-  return out;
-}
-
-using ClutterRejection = CoreTest;
-
-TEST_F(ClutterRejection, TheSpecActivatesADottedLine) {
-  add_line(dotted(100, 190, 80000), LineState::Initializing, 0);
-  core->advance_to(100000);
-  ASSERT_EQ(lines().size(), 1u);
-  EXPECT_EQ(lines()[0].state, LineState::Active);
-}
-
-TEST_F(ClutterRejection, ADottedLineIsDeletedWithAMinimumOccupancy) {
-  params.init_min_occupancy = 0.85;
-  reset();
-  add_line(dotted(100, 190, 80000), LineState::Initializing, 0);
-  core->advance_to(100000);
-  EXPECT_TRUE(lines().empty());
-  EXPECT_EQ(core->counts().ids_given, 0u);
-}
-
-TEST_F(ClutterRejection, ALineWithOneMissingPixelStillBecomesActive) {
-  params.init_min_occupancy = 0.85;
-  reset();
-  std::vector<PointEvent> pts;
-  for (const PointEvent& e : still_segment(100, 150, 180, 150, 80000)) {
-    if (e.x != 140) pts.push_back(e);
-  }
-  add_line(pts, LineState::Initializing, 0);
-  core->advance_to(100000);
-  ASSERT_EQ(lines().size(), 1u);
-  EXPECT_EQ(lines()[0].state, LineState::Active);
-}
-
-// An ACTIVE horizontal line with a 13 px hole at x 161..173 (cut by the
-// spec's trim), and a vertical line crossing it in the hole.
-class Crossings : public CoreTest {
- protected:
-  std::size_t horizontal_events_after_trim(bool bridge, std::int64_t crossing_id) {
-    params.bridge_crossings = bridge;
-    reset();
-    std::vector<PointEvent> pts;
-    for (const PointEvent& e : still_segment(100, 150, 190, 150, 10000)) {
-      if (e.x < 161 || e.x > 173) pts.push_back(e);
-    }
-    add_line(pts, LineState::Active, 0, 0);
-    add_line(still_segment(167, 110, 167, 190, 10000), crossing_id >= 0 ? LineState::Active : LineState::Initializing, 0,
-             crossing_id);
-    core->advance_to(20000);
-    for (const Line& l : lines()) {
-      if (l.id == 0) return l.events.size();
-    }
-    return 0;
-  }
-};
-
-TEST_F(Crossings, TheSpecCutsALineWhereAnotherCrossesIt) {
-  EXPECT_EQ(horizontal_events_after_trim(false, 1), 61u);
-}
-
-TEST_F(Crossings, BridgingKeepsBothSidesOfTheCrossing) {
-  EXPECT_EQ(horizontal_events_after_trim(true, 1), 91u - 13u);
-}
-
-TEST_F(Crossings, OnlyALineWithAnIdBridges) {
-  EXPECT_EQ(horizontal_events_after_trim(true, -1), 61u);
 }
 
 }  // namespace

@@ -1,4 +1,7 @@
 // Extension beyond the spec (docs/algorithm.md, "Presets"): a motion model
+// (parameters motion_rotation, motion_acceleration, motion_min_events,
+// motion_min_span_us, motion_max_turn_deg, motion_max_shift_px,
+// motion_min_t)
 // for lines that turn or change speed. The spec's plane fit in (x, y, t)
 // models a line that translates at a constant speed; a line that rotates
 // (a camera roll) or decelerates into a reversal leaves that plane within
@@ -21,6 +24,8 @@
 
 namespace pltrack {
 
+struct Params;
+
 struct MotionModel {
   bool rotation = false;       // fit w (the angle's rate)
   bool acceleration = false;   // fit a (acceleration across the line)
@@ -30,6 +35,7 @@ struct MotionModel {
   double max_shift_px = 20;    // a predicted offset from the plane's prediction larger than this: the plane fit stays
   double min_t = 0;            // a term with |estimate| below this many standard errors is left out (0: all kept)
   bool on() const { return rotation || acceleration; }
+  static MotionModel from(const Params& p);
 };
 
 // The fit moved to its prediction at time `at` (on the events' time axis),

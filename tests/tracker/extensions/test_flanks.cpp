@@ -1,0 +1,104 @@
+// Flank counts (tracker/extensions/flanks.hpp) and the activation rule that
+// reads them first, clutter_max_flank (clutter_flank.hpp): events that
+// match no line are counted beside the lines they miss by a little, by
+// side; texture fires on both sides of a line, a wire against the sky on
+// neither.
+#include <gtest/gtest.h>
+
+#include "../core_fixture.hpp"
+#include "made_lines.hpp"
+#include "tracker/extensions/clutter_flank.hpp"
+#include "tracker/extensions/flanks.hpp"
+
+namespace pltrack {
+namespace {
+
+using test::CoreTest;
+using test::made_line;
+using test::still_segment;
+
+Event at(int x, int y, Micros t = 0) {
+  return {t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), 1};
+}
+
+Params flanks_on() {
+  Params p;
+  p.centre_correction = true;  // any reader of the counts turns them on
+  return p;
+}
+
+TEST(Flanks, CountedBySideBetweenTheBandAndFlankPxBeyondIt) {
+  const Params p = flanks_on();
+  const FlankRule rule = FlankRule::from(p);
+  ASSERT_TRUE(rule.on);
+  // A horizontal line through (173, 130), 100 px long: band 1.8 px, flanks up to 6.8 px.
+  std::vector<Line> lines{made_line(173, 130, 0.0, 100, 0.0)};
+  for (const int y : {134, 135, 136}) note_flank(rule, at(173, y), lines);  // one side, inside the flank
+  note_flank(rule, at(180, 126), lines);                                    // the other side
+  note_flank(rule, at(173, 131), lines);                                    // inside the band: the line's business
+  note_flank(rule, at(173, 140), lines);                                    // too far out
+  note_flank(rule, at(173 + 70, 134), lines);                               // beyond the line's reach along it
+  const FlankCounts& f = lines[0].ext.flanks;
+  EXPECT_EQ(f.n[0] + f.n[1], 4);
+  EXPECT_EQ(std::max(f.n[0], f.n[1]), 3);
+  EXPECT_EQ(sparser_flank(lines[0]), 1);
+  // The sums are signed offsets: three events 4-6 px on one side, one 4 px on the other.
+  const int busy = f.n[1] > f.n[0] ? 1 : 0;
+  EXPECT_NEAR(std::fabs(f.sum[busy]), 4 + 5 + 6, 1e-9);
+  EXPECT_NEAR(std::fabs(f.sum[1 - busy]), 4, 1e-9);
+  EXPECT_LT(f.sum[0] * f.sum[1], 0) << "the two sides have opposite signs";
+}
+
+TEST(Flanks, OnlyLinesWithAnIdUnlessAnInitializationRuleReadsThem) {
+  std::vector<Line> lines{made_line(173, 130, 0.0, 100, 0.0, LineState::Initializing, -1)};
+  note_flank(FlankRule::from(flanks_on()), at(173, 134), lines);
+  EXPECT_EQ(lines[0].ext.flanks.n[0] + lines[0].ext.flanks.n[1], 0);
+  Params p;
+  p.clutter_max_flank = 0.4;
+  note_flank(FlankRule::from(p), at(173, 134), lines);
+  EXPECT_EQ(lines[0].ext.flanks.n[0] + lines[0].ext.flanks.n[1], 1);
+}
+
+TEST(Flanks, TheSpecCountsNothing) {
+  EXPECT_FALSE(FlankRule::from(Params{}).on);
+  EXPECT_FALSE(FlankRule::from(preset_params("paper")).on);
+  EXPECT_TRUE(FlankRule::from(preset_params("robust")).on);
+}
+
+TEST(ClutterFlank, BothSidesAsDenseAsTheLineIsTexture) {
+  Line l = made_line(173, 130, 0.0, 100, 0.0, LineState::Initializing, -1);
+  l.ext.flanks.own = 20;
+  l.ext.flanks.n[0] = 10;
+  l.ext.flanks.n[1] = 12;
+  EXPECT_TRUE(lies_in_texture(l, 0.4)) << "10 > 0.4 x 20 on the sparser side";
+  EXPECT_FALSE(lies_in_texture(l, 0.0)) << "0: off";
+  l.ext.flanks.n[0] = 0;  // a wide line: its other edge on one side only
+  EXPECT_FALSE(lies_in_texture(l, 0.4));
+}
+
+// An INITIALIZING line 80 px long, with texture events 3-5 px off it on
+// both sides during its initialization.
+class ClutterAtActivation : public CoreTest {
+ protected:
+  std::size_t active_lines_after_initialization(double clutter_max_flank) {
+    params.clutter_max_flank = clutter_max_flank;
+    reset();
+    add_line(still_segment(100, 150, 180, 150, 60000), LineState::Initializing, 0);
+    for (int i = 0; i < 40; ++i) {
+      const int x = 102 + 2 * i;
+      probe(x, i % 2 ? 146 : 154, 60000 + 100 * i);
+      probe(x, i % 2 ? 155 : 145, 60050 + 100 * i);
+    }
+    core->advance_to(100000);  // the check at 100 ms ends the 90 ms period
+    std::size_t n = 0;
+    for (const Line& l : lines()) n += l.state == LineState::Active;
+    return n;
+  }
+};
+
+TEST_F(ClutterAtActivation, TheSpecActivatesALineInTexture) { EXPECT_EQ(active_lines_after_initialization(0.0), 1u); }
+
+TEST_F(ClutterAtActivation, TheFlankRuleDeletesIt) { EXPECT_EQ(active_lines_after_initialization(0.4), 0u); }
+
+}  // namespace
+}  // namespace pltrack
