@@ -15,6 +15,7 @@ add_library(pltrack_io
   decompress.cpp
   aedat4_format.cpp
   rosbag_format.cpp
+  rosbag_records.cpp
   open.cpp
   convert.cpp
   info.cpp

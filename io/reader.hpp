@@ -9,8 +9,9 @@
 #include <string>
 #include <string_view>
 
-#include "io/input_error.hpp"
+#include "core/batch_source.hpp"
 #include "core/events.hpp"
+#include "io/input_error.hpp"
 
 namespace pltrack::io {
 
@@ -38,13 +39,10 @@ struct ReadCounts {
   std::uint64_t dropped_incomplete = 0;
 };
 
-class EventReader {
+class EventReader : public BatchSource {
  public:
-  virtual ~EventReader() = default;
-  // Clears `out`, then appends up to `max_events` next events (max_events > 0).
-  // Returns false when the stream is exhausted and `out` stays empty.
-  // Throws InputError naming the file and position on bad input.
-  virtual bool next_batch(EventBatch& out, std::size_t max_events) = 0;
+  // BatchSource::next_batch: throws InputError naming the file and position
+  // on bad input.
   virtual SensorSize sensor() const = 0;
   virtual Format format() const = 0;
   virtual const ReadCounts& counts() const = 0;

@@ -12,10 +12,6 @@
 #include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
 #include "tracker/tracker.hpp"
-#ifdef PLTRACK_HAVE_TBB
-#include "tbb/feed.hpp"
-#include "tbb/tbb_backend.hpp"
-#endif
 
 namespace pltrack {
 
@@ -131,7 +127,7 @@ struct TrackRun::State {
         tee(recorder, also),
         tracker(s, o.params, keep(BackendFactory(o.backend_options).make(o.backend, s, o.params)), &tee, o.batch) {}
 
-  // Remembers the backend the tracker will own (feed() drives some directly).
+  // Remembers the backend the tracker will own (feed() asks it how to read).
   std::unique_ptr<Backend> keep(std::unique_ptr<Backend> b) {
     driven = b.get();
     return b;
@@ -184,17 +180,9 @@ void TrackRun::push(const EventBatch& events) {
 }
 
 void TrackRun::feed(io::EventReader& reader, std::size_t read_size) {
-#ifdef PLTRACK_HAVE_TBB
-  // The tbb backend overlaps decoding and filtering with tracking.
-  if (auto* tbb_backend = dynamic_cast<TbbBackend*>(s_->driven)) {
-    feed_pipelined(
-        reader, s_->tracker, *tbb_backend, read_size, [&](const EventBatch& b) { s_->before_push(b); },
-        [&] { s_->after_push(); });
-    return;
-  }
-#endif
-  EventBatch batch;
-  while (reader.next_batch(batch, read_size)) push(batch);
+  // The backend decides how the stream is read and tracked (the tbb backend
+  // decodes and filters ahead on another thread); every batch comes back here.
+  s_->driven->feed(reader, read_size, [&](const EventBatch& b) { push(b); });
 }
 
 TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& counts) {

@@ -43,7 +43,7 @@ constexpr std::size_t kSlots = 4;
 // where it can match chunks or run the checks' per-line work for the tracker.
 class Ahead {
  public:
-  Ahead(io::EventReader& reader, TbbBackend& backend, std::size_t read_size)
+  Ahead(BatchSource& reader, TbbBackend& backend, std::size_t read_size)
       : reader_(reader), backend_(backend), read_size_(read_size), slots_(kSlots) {}
 
   // Produces up to `limit` batches while a slot is free; false if another
@@ -126,7 +126,7 @@ class Ahead {
   }
 
  private:
-  io::EventReader& reader_;
+  BatchSource& reader_;
   TbbBackend& backend_;
   const std::size_t read_size_;
   std::vector<Slot> slots_;
@@ -165,9 +165,7 @@ class Ahead {
 
 }  // namespace
 
-void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size,
-                    const std::function<void(const EventBatch&)>& before_push,
-                    const std::function<void()>& after_push) {
+void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_size, const Backend::TrackBatch& push) {
   // The tracking stays on the calling thread, so the tracker's state (lines,
   // their events and sums, the match grid) stays in that core's caches: a
   // oneTBB pipeline ran its serial tracking stage on whichever thread came,
@@ -178,11 +176,9 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
   const auto track = [&](Slot& s) {
     if (s.error) std::rethrow_exception(s.error);
     if (s.last) return false;
-    if (!s.events.empty()) {  // push() would not take the verdicts of an empty batch
-      if (before_push) before_push(s.events);
+    if (!s.events.empty()) {  // the tracker would not take the verdicts of an empty batch
       backend.use_verdicts(&s.pass);
-      tracker.push(s.events);
-      if (after_push) after_push();
+      push(s.events);
     }
     return true;
   };
@@ -227,6 +223,10 @@ void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backe
   handoff::publish();
   const handoff::JoinAtExit joined;  // also when the tracking's exception comes back
   backend.arena().execute(run);
+}
+
+void TbbBackend::feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) {
+  feed_pipelined(source, *this, read_size, track);
 }
 
 }  // namespace pltrack

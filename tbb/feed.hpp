@@ -1,24 +1,20 @@
-// The whole-stream driver of the tbb backend: a oneTBB pipeline that decodes
-// input batch k+2, filters batch k+1 and matches + commits batch k at the
-// same time. Each stage is serial and in order, so every batch reaches the
-// filter and the tracker in stream order: the outputs are those of
-// `while (reader.next_batch(b, n)) tracker.push(b)`.
+// The whole-stream driver of the tbb backend (TbbBackend::feed): decoding
+// and filtering of the next batches on a worker while the calling thread
+// matches and commits the current one. Every batch reaches the filter and
+// the tracker in stream order: the outputs are those of
+// `while (source.next_batch(b, n)) track(b)`.
 #pragma once
 
 #include <cstddef>
 #include <functional>
 
-#include "io/reader.hpp"
+#include "core/batch_source.hpp"
 #include "tbb/tbb_backend.hpp"
-#include "tracker/tracker.hpp"
 
 namespace pltrack {
 
-// `backend` must be the backend `tracker` drives. `before_push` and
-// `after_push`, if set, run just before and after the tracker takes each
-// batch (in stream order, one at a time).
-void feed_pipelined(io::EventReader& reader, Tracker& tracker, TbbBackend& backend, std::size_t read_size,
-                    const std::function<void(const EventBatch&)>& before_push = {},
-                    const std::function<void()>& after_push = {});
+// `track` hands a batch to the tracker that `backend` serves; it gets every
+// non-empty batch, with the backend set to use its verdicts filtered ahead.
+void feed_pipelined(BatchSource& source, TbbBackend& backend, std::size_t read_size, const Backend::TrackBatch& track);
 
 }  // namespace pltrack

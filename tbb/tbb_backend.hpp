@@ -82,6 +82,8 @@ class TbbBackend final : public Backend {
   std::vector<BackendFigure> figures() const override;
   // The ticks' per-line work runs on the arena too (parallel_for, isolated).
   ParallelLoop* parallel_loop() override { return &loop_; }
+  // Decoding and filtering run ahead of the tracking (tbb/feed.hpp).
+  void feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) override;
 
   int threads() const { return threads_; }
   oneapi::tbb::task_arena& arena() { return arena_; }

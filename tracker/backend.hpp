@@ -4,10 +4,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "core/batch_source.hpp"
 #include "core/events.hpp"
 #include "tracker/parallel_loop.hpp"
 #include "tracker/tracker_core.hpp"
@@ -37,6 +39,20 @@ class Backend {
   // (TrackerCore::set_parallel_loop); nullptr: on the calling thread. Called
   // once, when the Tracker is built; the loop must outlive the backend's use.
   virtual ParallelLoop* parallel_loop() { return nullptr; }
+
+  // How a whole stream reaches the tracker. `track` hands one batch to the
+  // tracker (Tracker::push, with the caller's bookkeeping around it); it
+  // must be called for the batches of `source` (read in chunks of
+  // `read_size`), in stream order, on the calling thread, and an exception
+  // of the source must reach the caller after the batches before it were
+  // tracked. The default reads a batch, tracks it, reads the next. A
+  // backend may read and prepare batches ahead on other threads (tbb: the
+  // decoding and filtering of the next chunks while this thread tracks).
+  using TrackBatch = std::function<void(const EventBatch&)>;
+  virtual void feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) {
+    EventBatch batch;
+    while (source.next_batch(batch, read_size)) track(batch);
+  }
 };
 
 }  // namespace pltrack

@@ -1,0 +1,19 @@
+// A stream of event batches: what a reader is to the tracker, whatever the
+// format or the transport (a file, a pipe, a socket, a simulator).
+#pragma once
+
+#include <cstddef>
+
+#include "core/events.hpp"
+
+namespace pltrack {
+
+class BatchSource {
+ public:
+  virtual ~BatchSource() = default;
+  // Clears `out`, then appends up to `max_events` next events (max_events > 0).
+  // Returns false when the stream is exhausted and `out` stays empty.
+  virtual bool next_batch(EventBatch& out, std::size_t max_events) = 0;
+};
+
+}  // namespace pltrack
