@@ -129,6 +129,8 @@ class Aedat4Reader final : public FileReader {
   bool next_batch(EventBatch& out, std::size_t max_events) override {
     out.clear();
     while (out.size() < max_events) {
+      // With events in hand, a live input whose next packet is not there yet ends the batch.
+      if (elem_ == elem_count_ && !out.empty() && !file_.ready()) break;
       if (elem_ == elem_count_ && !load_packet()) break;
       const std::uint8_t* e = packet_.data() + elem_begin_ + 16 * elem_;
       const std::int64_t t = get_le_signed(e, 8);

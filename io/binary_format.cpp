@@ -52,7 +52,9 @@ class BinaryReader final : public FileReader {
     // the end, so a batch reused with chunks of one size is never zeroed.
     std::size_t filled = 0;
     while (filled < max_events) {
-      if (pos_ == len_ && !refill()) break;
+      // With events in hand, a live input that has nothing more now ends the batch.
+      if (len_ - pos_ < 8 && filled > 0 && !file_.ready()) break;
+      if (len_ - pos_ < 8 && !refill()) break;
       filled = decode(out, filled, std::min((len_ - pos_) / 8, max_events - filled));
     }
     out.t.resize(filled);
@@ -109,12 +111,20 @@ class BinaryReader final : public FileReader {
     return base + kept;
   }
 
+  // Reads what is there (on a pipe, a record may arrive in two pieces:
+  // the part read keeps its place at the buffer's start).
   bool refill() {
-    const std::size_t got = file_.read(buf_.data(), buf_.size());
-    if (got % 8 != 0) validator_.fail(byte_at(file_.offset() - got % 8), "truncated event record");
+    const std::size_t rest = len_ - pos_;
+    std::memmove(buf_.data(), buf_.data() + pos_, rest);
     pos_ = 0;
-    len_ = got;
-    return got > 0;
+    len_ = rest;
+    while (len_ < 8) {
+      const std::size_t got = file_.read_some(buf_.data() + len_, buf_.size() - len_);
+      if (got == 0) break;
+      len_ += got;
+    }
+    if (len_ % 8 != 0 && len_ < 8) validator_.fail(byte_at(file_.offset() - len_), "truncated event record");
+    return len_ >= 8;
   }
 
   Micros t_base_ = 0;

@@ -25,7 +25,8 @@ class Evt2Reader final : public FileReader {
     out.clear();
     std::uint32_t w = 0;
     std::uint64_t offset = 0;
-    while (out.size() < max_events && words_->next(w, offset)) {
+    // With events in hand, a live input that has nothing more now ends the batch.
+    while (out.size() < max_events && (out.empty() || words_->ready()) && words_->next(w, offset)) {
       const unsigned type = w >> 28;
       switch (type) {
         case 0x0:

@@ -23,7 +23,10 @@ class Evt3Reader final : public FileReader {
     if (decoder_.pending()) decoder_.drain(out, max_events);
     std::uint16_t w = 0;
     std::uint64_t offset = 0;
-    while (out.size() < max_events && words_->next(w, offset)) decoder_.word(w, offset, out, max_events);
+    // With events in hand, a live input that has nothing more now ends the batch.
+    while (out.size() < max_events && (out.empty() || words_->ready()) && words_->next(w, offset)) {
+      decoder_.word(w, offset, out, max_events);
+    }
     return !out.empty();
   }
 

@@ -1,5 +1,6 @@
 #include "io/file.hpp"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,8 +33,7 @@ StdinState& stdin_state() {
 InputFile::InputFile(const std::string& path) : path_(path) {
   if (path == kStdinPath) {
     path_ = "stdin";
-    f_ = stdin;
-    stream_ = true;
+    stream_ = true;  // read with read(2) on STDIN_FILENO
     size_ = kStreamSize;
     return;
   }
@@ -52,10 +52,13 @@ InputFile::~InputFile() {
   if (f_ && !stream_) std::fclose(f_);
 }
 
-std::size_t InputFile::read_stream(unsigned char* dst, std::size_t n) {
+// Standard input is read with read(2), not stdio: fread waits until it has
+// every byte asked for, and a live stream would wait for a buffer to fill.
+std::size_t InputFile::read_stream(unsigned char* dst, std::size_t n, bool some) {
   StdinState& s = stdin_state();
   std::size_t done = 0;
   while (done < n) {
+    if (some && done > 0) break;  // what is there, now
     if (offset_ < s.head.size()) {
       const std::size_t k = std::min<std::size_t>(n - done, static_cast<std::size_t>(s.head.size() - offset_));
       std::memcpy(dst + done, s.head.data() + offset_, k);
@@ -73,8 +76,12 @@ std::size_t InputFile::read_stream(unsigned char* dst, std::size_t n) {
     unsigned char* to = skipping ? discard : dst + done;
     const std::size_t want =
         skipping ? static_cast<std::size_t>(std::min<std::uint64_t>(sizeof discard, offset_ - s.consumed)) : n - done;
-    const std::size_t got = std::fread(to, 1, want, f_);
-    if (got < want && std::ferror(f_)) throw InputError(path_ + ": read error at byte " + std::to_string(s.consumed + got));
+    const ssize_t r = ::read(STDIN_FILENO, to, want);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(path_ + ": read error at byte " + std::to_string(s.consumed) + ": " + std::strerror(errno));
+    }
+    const auto got = static_cast<std::size_t>(r);
     // Still capturing the head only while nothing has gone past it.
     if (s.head.size() == s.consumed && s.head.size() < kStdinReplayBytes) {
       const std::size_t keep = std::min<std::size_t>(got, kStdinReplayBytes - s.head.size());
@@ -85,17 +92,30 @@ std::size_t InputFile::read_stream(unsigned char* dst, std::size_t n) {
       done += got;
       offset_ += got;
     }
-    if (got < want) break;  // end of input
+    if (got == 0) break;  // end of input
   }
   return done;
 }
 
 std::size_t InputFile::read(void* dst, std::size_t n) {
-  if (stream_) return read_stream(static_cast<unsigned char*>(dst), n);
+  if (stream_) return read_stream(static_cast<unsigned char*>(dst), n, false);
   const std::size_t got = std::fread(dst, 1, n, f_);
   if (got < n && std::ferror(f_)) throw InputError(path_ + ": read error at byte " + std::to_string(offset_ + got));
   offset_ += got;
   return got;
+}
+
+std::size_t InputFile::read_some(void* dst, std::size_t n) {
+  if (stream_) return read_stream(static_cast<unsigned char*>(dst), n, true);
+  return read(dst, n);
+}
+
+bool InputFile::ready() const {
+  if (!stream_) return true;
+  const StdinState& s = stdin_state();
+  if (offset_ < s.head.size() || offset_ > s.consumed) return true;  // replayed bytes; a skip is done by reading
+  pollfd p{STDIN_FILENO, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;  // POLLIN, or POLLHUP / POLLERR: the end, or an error, comes at once too
 }
 
 bool InputFile::read_exact(void* dst, std::size_t n) { return read(dst, n) == n; }

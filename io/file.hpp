@@ -21,8 +21,18 @@ class InputFile {
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
 
-  // Reads up to n bytes; returns how many were read (0 at the end).
+  // Reads up to n bytes; returns how many were read (fewer only at the end).
   std::size_t read(void* dst, std::size_t n);
+  // Reads up to n bytes, but returns as soon as some are there: on standard
+  // input it waits only while none is (0: the end). The same as read() on a
+  // file. Readers refill their buffers with it, so that live input reaches
+  // the tracker as it arrives instead of waiting to fill a buffer.
+  std::size_t read_some(void* dst, std::size_t n);
+  // Whether a read would return without waiting (bytes are there, or the
+  // end of the input is): always on a file; on standard input, whether the
+  // writer has sent more than was read. A reader with events in hand
+  // returns them instead of waiting for more.
+  bool ready() const;
   // Reads exactly n bytes or returns false (end of file first).
   bool read_exact(void* dst, std::size_t n);
   // On standard input: backwards only within the replayed head (see
@@ -43,7 +53,7 @@ class InputFile {
   static constexpr std::size_t kStdinReplayBytes = std::size_t{1} << 20;
 
  private:
-  std::size_t read_stream(unsigned char* dst, std::size_t n);
+  std::size_t read_stream(unsigned char* dst, std::size_t n, bool some);
 
   std::string path_;
   std::FILE* f_ = nullptr;

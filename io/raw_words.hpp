@@ -25,6 +25,11 @@ class RawWordStream {
             std::max<std::uint64_t>(std::min<std::uint64_t>(file.size() - std::min(file.size(), file.offset()), kChunkBytes), 8))),
         chunk_offset_(file.offset()) {}
 
+  // Whether next() would return without waiting for the input (a word is
+  // buffered, or the file has more or its end now). A reader with events in
+  // hand stops when it would wait: live input reaches the tracker as it comes.
+  bool ready() const { return pos_ + sizeof(Word) <= len_ || file_.ready(); }
+
   // Returns false at the end of the data; throws InputError for a partial
   // last word.
   bool next(Word& w, std::uint64_t& offset) {
@@ -45,8 +50,9 @@ class RawWordStream {
     chunk_offset_ += pos_;
     pos_ = 0;
     len_ = rest;
-    while (len_ < buf_.size()) {
-      const std::size_t got = file_.read(buf_.data() + len_, buf_.size() - len_);
+    // A file fills the buffer; a pipe gives what it has (at least a word, or its end).
+    while (len_ < sizeof(Word)) {
+      const std::size_t got = file_.read_some(buf_.data() + len_, buf_.size() - len_);
       if (got == 0) break;
       len_ += got;
     }

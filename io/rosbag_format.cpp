@@ -82,6 +82,8 @@ class RosbagReader final : public FileReader {
         evt3_.drain(out, max_events);
         continue;
       }
+      // With events in hand, a live input whose next record is not there yet ends the batch.
+      if (ev_pos_ == ev_end_ && !out.empty() && chunk_pos_ >= chunk_len_ && !file_.ready()) break;
       if (ev_pos_ == ev_end_ && !next_message()) break;
       if (kind_ == Kind::EventArray) {
         emit_array(out, max_events);

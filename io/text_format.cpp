@@ -76,15 +76,17 @@ class TextReader final : public FileReader {
   bool next_batch(EventBatch& out, std::size_t max_events) override {
     out.clear();
     std::string_view line;
-    while (out.size() < max_events && next_line(line)) {
+    // With events in hand, a live input that has nothing more now ends the batch.
+    while (out.size() < max_events && next_line(line, out.empty())) {
       parse_line(line, out);
     }
     return !out.empty();
   }
 
  private:
-  // Hands out the next line (without '\n'), refilling the buffer as needed.
-  bool next_line(std::string_view& line) {
+  // Hands out the next line (without '\n'), refilling the buffer as needed;
+  // false at the end, or, unless `wait`, when the input has no more now.
+  bool next_line(std::string_view& line, bool wait) {
     for (;;) {
       const char* start = buf_.data() + begin_;
       const void* nl = std::memchr(start, '\n', end_ - begin_);
@@ -111,10 +113,11 @@ class TextReader final : public FileReader {
       if (end_ - begin_ > kMaxLine) {
         validator_.fail("line " + std::to_string(line_no_ + 1), "line longer than " + std::to_string(kMaxLine) + " bytes");
       }
+      if (!wait && !file_.ready()) return false;
       std::memmove(buf_.data(), start, end_ - begin_);
       end_ -= begin_;
       begin_ = 0;
-      const std::size_t got = file_.read(buf_.data() + end_, buf_.size() - end_);
+      const std::size_t got = file_.read_some(buf_.data() + end_, buf_.size() - end_);
       if (got == 0) eof_ = true;
       end_ += got;
     }

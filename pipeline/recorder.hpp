@@ -46,13 +46,13 @@ class LifetimeStats {
 class RunRecorder final : public TrackerObserver {
  public:
   // Empty paths: that output is not written. Tracks path "-": standard
-  // output, live: each check tick's rows are written (and flushed) once the
-  // tick is done, i.e. when a row of a later tick comes or flush_live() is
-  // called, instead of atomically at the end.
+  // output, live: each check tick's rows are written (and flushed) as soon
+  // as the tick is done (on_check_done), instead of atomically at the end.
   RunRecorder(const std::string& tracks_path, const std::string& labels_path);
   void on_label(std::uint64_t index, Label label, std::int64_t object) override;
   bool wants_labels() const override { return labels_ != nullptr; }
   void on_track(const TrackRow& row) override;
+  void on_check_done(Micros) override { flush_live(); }
   // Live tracks: writes the rows so far to standard output now.
   void flush_live();
   // Tracks get a last column t_rel_s, seconds since `origin` (the first

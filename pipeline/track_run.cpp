@@ -101,6 +101,10 @@ class Tee final : public TrackerObserver {
     first_.on_track(row);
     if (second_) second_->on_track(row);
   }
+  void on_check_done(Micros t) override {
+    first_.on_check_done(t);
+    if (second_) second_->on_check_done(t);
+  }
 
  private:
   TrackerObserver& first_;

@@ -162,6 +162,7 @@ void TrackerCore::emit_tracks(Micros now) {
     r.key = l.key;
     observer_->on_track(r);
   }
+  observer_->on_check_done(now);
 }
 
 }  // namespace pltrack

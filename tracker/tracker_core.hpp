@@ -51,6 +51,9 @@ class TrackerObserver {
   virtual bool wants_labels() const { return true; }
   virtual void on_label(std::uint64_t /*index*/, Label /*label*/, std::int64_t /*object*/) {}
   virtual void on_track(const TrackRow& /*row*/) {}
+  // A check tick's rows are all out (also when it had none): live outputs
+  // write them now.
+  virtual void on_check_done(Micros /*t*/) {}
 };
 
 // The verdicts of the match step for one filtered event.

@@ -2,8 +2,12 @@
 // same tracks as the file; `--tracks -` writes rows while input still comes.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
+#include <thread>
 
 #include "tests/io/bag_writer.hpp"
 #include "tests/io/io_test_util.hpp"
@@ -177,6 +181,87 @@ TEST(Stdin, BadInputNamesStdinAndTheByte) {
   r = sh(d, "\"$P\" info - < /dev/null");
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("stdin: empty file"), std::string::npos) << r.err;
+}
+
+// Writes `bytes` into the standard input of `command` (its output goes
+// where the command says) in pieces of random size (1 byte to 64 KiB, a
+// record or word cut anywhere), with random pauses (up to 3 ms) between
+// some of them; returns the command's exit code.
+int pipe_in_pieces(const std::string& command, const std::string& bytes, std::uint32_t seed) {
+  std::signal(SIGPIPE, SIG_IGN);  // a command that fails early: a failed write here, not the end of the test
+  FILE* p = popen(command.c_str(), "w");
+  if (!p) return -1;
+  std::mt19937 rng(seed);
+  std::size_t at = 0;
+  while (at < bytes.size()) {
+    const int kind = static_cast<int>(rng() % 4);
+    const std::size_t n = kind == 0 ? 1 + rng() % 7 : kind == 1 ? 1 + rng() % 512 : 1 + rng() % 65536;
+    const std::size_t k = std::min(n, bytes.size() - at);
+    if (std::fwrite(bytes.data() + at, 1, k, p) != k) break;
+    std::fflush(p);
+    at += k;
+    if (rng() % 8 == 0) std::this_thread::sleep_for(std::chrono::microseconds(rng() % 3000));
+  }
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Live input as it comes from a camera driver: whatever the arrival
+// pattern, every reader and backend gives the file run's tracks and labels.
+TEST(Stdin, AnyArrivalPatternGivesTheFilesBytes) {
+  for (const char* f : {"ecd/slider_depth.txt", "gen4_street_evt3.raw", "vga_evt2.raw", "davis346_road.aedat4"}) {
+    PLTRACK_REQUIRE_DATA(f);
+  }
+  TempDir d;
+  io::ReaderOptions davis;
+  davis.sensor = SensorSize{240, 180};
+  const ReadResult text = read_all(data_file("ecd/slider_depth.txt"), davis);
+  BagWriter w("none");
+  w.connection(0, "/dvs/events", "dvs_msgs/EventArray");
+  for (std::size_t i = 0; i < text.events.size(); i += 300) {
+    const std::vector<Event> part(text.events.begin() + static_cast<std::ptrdiff_t>(i),
+                                  text.events.begin() + static_cast<std::ptrdiff_t>(std::min(text.events.size(), i + 300)));
+    w.message(0, 0, event_array_msg(240, 180, part));
+  }
+  write_bytes(d.file("slider.bag"), w.finish());
+  ASSERT_EQ(sh(d, "\"$P\" convert " + q(data_file("ecd/slider_depth.txt")) + " " + q(d.file("slider.bin")) +
+                      " --sensor 240x180 --quiet").rc, 0);
+  ASSERT_EQ(sh(d, "\"$P\" simulate powerline-flight --duration 1.5 --out " + q(d.file("flight.bin")) + " --quiet && \"$P\" convert " +
+                      q(d.file("flight.bin")) + " " + q(d.file("flight.txt")) + " --quiet").rc, 0);
+  struct Case {
+    std::string file, options, backend;
+  };
+  const std::vector<Case> cases = {
+      {data_file("ecd/slider_depth.txt"), "--sensor 240x180", "reference"},
+      {d.file("slider.bin"), "", "tbb"},
+      {d.file("slider.bag"), "", "reference"},
+      {data_file("vga_evt2.raw"), "", "tbb"},
+      {data_file("gen4_street_evt3.raw"), "", "opencl"},
+      {data_file("davis346_road.aedat4"), "", "reference"},
+      {d.file("slider.bin"), "", "opencl"},
+      {d.file("flight.bin"), "", "tbb"},
+      {d.file("flight.txt"), "", "opencl"},
+  };
+  std::uint32_t seed = 1;
+  std::size_t rows = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file + " " + c.backend);
+    const std::string opts = " --quiet --backend " + c.backend + " " + c.options;
+    const ShellRun file = sh(d, "\"$P\" track " + q(c.file) + " --tracks " + q(d.file("t1.csv")) + " --labels " +
+                                    q(d.file("l1.csv")) + opts);
+    ASSERT_EQ(file.rc, 0) << file.err;
+    for (int round = 0; round < 2; ++round, ++seed) {
+      const int rc = pipe_in_pieces(std::string(PLTRACK_BINARY) + " track - --tracks - --labels " + q(d.file("l2.csv")) +
+                                        opts + " > " + q(d.file("t2.csv")) + " 2> " + q(d.file("err")),
+                                    read_bytes(c.file), seed);
+      ASSERT_EQ(rc, 0) << read_bytes(d.file("err"));
+      EXPECT_EQ(read_bytes(d.file("t2.csv")), read_bytes(d.file("t1.csv")));
+      EXPECT_EQ(read_bytes(d.file("l2.csv")), read_bytes(d.file("l1.csv")));
+    }
+    const std::string tracks = read_bytes(d.file("t1.csv"));
+    rows += static_cast<std::size_t>(std::count(tracks.begin(), tracks.end(), '\n'));
+  }
+  EXPECT_GT(rows, 100u) << "the recordings gave tracks to compare";
 }
 
 // Rows come out while the pipe is still open: the first row is written
