@@ -3,6 +3,7 @@ add_executable(pltrack
   cmd_info.cpp
   cmd_track.cpp
   cmd_convert.cpp
+  cmd_replay.cpp
   cmd_simulate.cpp
   cmd_evaluate.cpp
   cmd_devices.cpp

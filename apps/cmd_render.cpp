@@ -9,27 +9,6 @@
 #include "render/sink.hpp"
 
 namespace pltrack::cli {
-namespace {
-
-double parse_number(const char* name, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used != v.size()) throw std::invalid_argument("trailing text");
-    return d;
-  } catch (const std::logic_error&) {
-    throw UsageError(std::string("bad ") + name + " \"" + v + "\"");
-  }
-}
-
-std::optional<double> take_number(Args& args, const char* name) {
-  const auto v = args.value(name);
-  if (!v) return std::nullopt;
-  return parse_number(name, *v);
-}
-
-}  // namespace
-
 int cmd_render(Args& args) {
   render::RenderOptions o;
   o.reader = take_reader_options(args);

@@ -101,8 +101,15 @@ int cmd_track(Args& args) {
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");
   o.relative_time = args.flag("--relative-time");
+  o.max_lag_ms = take_number(args, "--max-lag-ms").value_or(0);
+  o.stream_speed = take_number(args, "--stream-speed").value_or(1);
+  if (!(o.max_lag_ms >= 0)) throw UsageError("--max-lag-ms must be >= 0");
+  if (!(o.stream_speed > 0)) throw UsageError("--stream-speed must be > 0");
   const bool quiet = args.flag("--quiet");
   o.input = args.positionals(1, 1)[0];
+  if (o.max_lag_ms > 0 && o.input != "-") {
+    throw UsageError("--max-lag-ms applies to live input (FILE -) only: a file is never behind");
+  }
 
   Progress progress(o.input, quiet);
   o.progress = [&](std::uint64_t events) { progress.update(events); };
@@ -118,6 +125,11 @@ int cmd_track(Args& args) {
     if (o.input == "-") {
       std::fprintf(stderr, "processing delay (chunk read -> its rows written) over %llu chunks: median %.3f ms, p99 %.3f ms\n",
                    static_cast<unsigned long long>(f.delay_chunks), f.delay_median_s * 1e3, f.delay_p99_s * 1e3);
+    }
+    if (o.max_lag_ms > 0) {
+      std::fprintf(stderr, "overload: %llu events shed in %llu chunks (--max-lag-ms %g)\n",
+                   static_cast<unsigned long long>(f.shed_events), static_cast<unsigned long long>(f.shed_batches),
+                   o.max_lag_ms);
     }
     if (!f.backend_figures.empty())
       std::fprintf(stderr, "%s backend: %s\n", o.backend.c_str(), figures_text(f.backend_figures).c_str());

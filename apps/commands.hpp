@@ -15,6 +15,7 @@ int cmd_convert(Args& args);
 int cmd_devices(Args& args);
 int cmd_render(Args& args);
 int cmd_plot(Args& args);
+int cmd_replay(Args& args);
 
 struct Command {
   const char* name;

@@ -42,6 +42,11 @@ constexpr Entry kOptions[] = {
      "                       (default: not written)\n"
      "  --relative-time      tracks get a last column t_rel_s: seconds since the first event (default: off)\n"
      "  --summary OUT.json   counts, lifetimes, parameters, timing (default: not written)\n"
+     "  --max-lag-ms N       live input (FILE -) only: a read chunk more than N ms behind the stream is shed\n"
+     "                       whole, its events labelled dropped (summary: shed_events, shed_batches), until\n"
+     "                       the tracker has caught up (default: off, every event counts)\n"
+     "  --stream-speed X     stream seconds per wall second of the live input, for --max-lag-ms: 1 for a\n"
+     "                       camera, X behind `pltrack replay --speed X` (default: 1)\n"
      "  --quiet              no progress line and no report on stderr (default: both, progress on a terminal)\n"
      "  An output \"-\" is standard output; missing folders of outputs are created.\n"},
     {"params",
@@ -70,6 +75,14 @@ constexpr Entry kOptions[] = {
     {"convert",
      PLTRACK_READER_OPTIONS
      "  --quiet              no progress line and no report on stderr\n"},
+    {"replay",
+     PLTRACK_READER_OPTIONS
+     "  --speed X            stream seconds per wall second (default: 1, the recording's own pace)\n"
+     "  --from S             start S seconds after the first event (default: 0)\n"
+     "  --to S               stop S seconds after the first event (default: the end)\n"
+     "  --loop N             play that part N times, each pass 1 ms after the one before (default: 1)\n"
+     "  --format F           bin (pltrack binary, with the sensor size) or txt (default: bin)\n"
+     "  --quiet              no report on stderr\n"},
     {"devices", ""},
     {"render",
      PLTRACK_READER_OPTIONS

@@ -17,7 +17,8 @@ const Command kCommands[] = {
      cmd_info},
     {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend reference|tbb|opencl] [--batch N] [--threads N] "
               "[--device N] [--kernels-dir DIR] [--opencl-match-min N] [--opencl-filter-piece N] [--opencl-compute-units N] [--preset paper|robust] [--no-hibernation] [--drop-invalid] "
-              "[--params F.json] [--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json]",
+              "[--params F.json] [--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json] "
+              "[--max-lag-ms N [--stream-speed X]]",
      "run the line tracker over an event file (--threads N: the tbb backend's threads, default every hardware "
      "thread)",
      cmd_track},
@@ -33,6 +34,10 @@ const Command kCommands[] = {
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, HDF5, ROS bag) to text, pltrack binary "
      "or HDF5",
      cmd_convert},
+    {"replay", "pltrack replay FILE [--speed X] [--from S] [--to S] [--loop N] [--format bin|txt] [--sensor S] [--topic NAME] [--quiet]",
+     "write a recording's events to standard output at its own pace (times --speed), for a live pipeline without a "
+     "camera: pltrack replay rec.raw | pltrack track - --tracks -",
+     cmd_replay},
     {"devices", "pltrack devices",
      "list the OpenCL platforms and devices (what --device N of track --backend opencl selects)", cmd_devices},
     {"render", "pltrack render FILE --out OUT.mp4|OUT.gif|OUT.png|FOLDER [--tracks T.csv] [--truth G.csv] [--fps 30] "

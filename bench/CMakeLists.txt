@@ -21,3 +21,6 @@ if(TARGET pltrack_tbb)
   # Whole runs, reference vs tbb at each thread count (scripts/bench-tbb.sh).
   pltrack_add_bench(bench_tbb SOURCES bench_tbb.cpp LIBS pltrack_pipeline)
 endif()
+# Live latency of `pltrack track -` fed by a replay (scripts/latency.sh).
+add_executable(bench_latency latency.cpp)
+target_link_libraries(bench_latency PRIVATE pltrack_io Threads::Threads)

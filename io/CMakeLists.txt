@@ -18,6 +18,7 @@ add_library(pltrack_io
   rosbag_records.cpp
   open.cpp
   convert.cpp
+  replay.cpp
   info.cpp
   json.cpp
   hdf5_format.cpp

@@ -159,6 +159,7 @@ class BinaryWriter final : public EventWriter {
     file_.write(buf_.data(), buf_.size());
     written_ += b.size();
   }
+  void flush() override { file_.flush(); }
   void finish() override {
     if (!header_written_) write_header(0);
     file_.commit();

@@ -183,6 +183,11 @@ void AtomicOutputFile::write(const void* data, std::size_t n) {
   if (std::fwrite(data, 1, n, f_) != n) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
 }
 
+void AtomicOutputFile::flush() {
+  if (!(to_stdout_ || direct_) || !f_) return;
+  if (std::fflush(f_) != 0) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+}
+
 void AtomicOutputFile::commit() {
   if (committed_) return;
   if (to_stdout_) {

@@ -83,6 +83,9 @@ class AtomicOutputFile {
 
   void write(const void* data, std::size_t n);
   void write(std::string_view s) { write(s.data(), s.size()); }
+  // Standard output or a special file: what was written goes out now
+  // (a temporary file has nowhere to go before commit()).
+  void flush();
   void commit();
   const std::string& path() const { return path_; }
 

@@ -195,6 +195,7 @@ class TextWriter final : public EventWriter {
     }
     file_.write(out);
   }
+  void flush() override { file_.flush(); }
   void finish() override { file_.commit(); }
 
  private:

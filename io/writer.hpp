@@ -12,6 +12,9 @@ class EventWriter {
  public:
   virtual ~EventWriter() = default;
   virtual void write(const EventBatch& batch) = 0;
+  // What was written so far goes out now (a live stream: `pltrack replay`);
+  // only for outputs written in place (standard output, a pipe).
+  virtual void flush() {}
   virtual void finish() = 0;
 };
 

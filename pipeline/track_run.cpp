@@ -85,6 +85,8 @@ std::string summary_json(const TrackOptions& o, std::string_view format, SensorS
         .add("delay_median_ms", f.delay_median_s * 1e3, 3)
         .add("delay_p99_ms", f.delay_p99_s * 1e3, 3);
   }
+  // Overload mode only: what was shed depends on the timing.
+  if (o.max_lag_ms > 0) j.add("shed_events", f.shed_events).add("shed_batches", f.shed_batches);
   return j.str();
 }
 
@@ -166,6 +168,29 @@ struct TrackRun::State {
   std::chrono::steady_clock::time_point arrived;  // of the chunk being tracked
   std::uint64_t rows_before = 0;
   std::vector<double> delays;  // s, per chunk that produced rows
+
+  // Live overload (options.max_lag_ms): whether a chunk just read comes too
+  // far behind the stream. The stream's clock is estimated as
+  // speed * wall + offset, with offset the largest t - speed * wall seen at
+  // an arrival (an event cannot arrive before its time, so the estimate
+  // approaches the true clock from below as fresh chunks come).
+  bool behind(const EventBatch& b) {
+    if (b.empty()) return false;
+    const double speed = options.stream_speed;
+    const double wall_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    const double offset = static_cast<double>(b.t.back()) - speed * wall_us;
+    if (!have_offset || offset > stream_offset) stream_offset = offset;
+    have_offset = true;
+    const double lag_ms = (speed * wall_us + stream_offset - static_cast<double>(b.t.front())) / speed / 1000.0;
+    // Shedding starts beyond the bound and goes on until the tracker has
+    // caught up (half the bound): it then has room before the next shedding.
+    shedding = lag_ms > (shedding ? options.max_lag_ms / 2 : options.max_lag_ms);
+    return shedding;
+  }
+  bool shedding = false;
+  bool have_offset = false;
+  double stream_offset = 0;  // us
+  std::uint64_t shed_events = 0, shed_batches = 0;
 };
 
 TrackRun::TrackRun(const TrackOptions& o, SensorSize sensor, TrackerObserver* also) {
@@ -184,6 +209,27 @@ void TrackRun::push(const EventBatch& events) {
 }
 
 void TrackRun::feed(io::EventReader& reader, std::size_t read_size) {
+  if (s_->options.max_lag_ms > 0) {
+    // Overload mode: each chunk is judged as it arrives, before anything
+    // (the filter included) has seen it, so the chunks are read here, one
+    // after the other, whatever the backend (the tbb backend then filters
+    // in prepare() instead of ahead).
+    // Small chunks: each is judged on its oldest event, and a chunk taken
+    // on is tracked whole (8192 events: 2 ms at 4 M events/s).
+    constexpr std::size_t kJudgedChunk = 8192;
+    EventBatch batch;
+    while (reader.next_batch(batch, std::min(read_size, kJudgedChunk))) {
+      if (!s_->behind(batch)) {
+        push(batch);
+        continue;
+      }
+      s_->before_push(batch);
+      s_->tracker.shed(batch);
+      s_->shed_events += batch.size();
+      ++s_->shed_batches;
+    }
+    return;
+  }
   // The backend decides how the stream is read and tracked (the tbb backend
   // decodes and filters ahead on another thread); every batch comes back here.
   s_->driven->feed(reader, read_size, [&](const EventBatch& b) { push(b); });
@@ -206,6 +252,8 @@ TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& cou
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = s_->recorder.track_rows();
   delay_figures(std::move(s_->delays), f);
+  f.shed_events = s_->shed_events;
+  f.shed_batches = s_->shed_batches;
   f.summary_json = summary_json(s_->options, format, s_->sensor, counts, tracker, s_->recorder, f);
   f.backend_figures = tracker.backend().figures();
   s_->recorder.commit();

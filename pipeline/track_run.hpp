@@ -29,6 +29,14 @@ struct TrackOptions {
   std::string labels_path;
   std::string summary_path;
   bool relative_time = false;   // tracks get a last column t_rel_s (seconds since the first event)
+  // Live overload (input "-" only; 0: off, every event counts): a read
+  // chunk that comes more than this far behind the stream is shed whole
+  // before the filter (its events labelled dropped) until the tracker has
+  // caught up. "Behind": the stream's clock is estimated from the events'
+  // times at their arrival, running stream_speed stream seconds per wall
+  // second (1: a camera; `pltrack replay --speed X`: X).
+  double max_lag_ms = 0;
+  double stream_speed = 1;
   // Called after every read batch with the events tracked so far (the CLI's progress line).
   std::function<void(std::uint64_t events)> progress;
 };
@@ -47,6 +55,9 @@ struct TrackFigures {
   std::uint64_t delay_chunks = 0;
   double delay_median_s = 0;
   double delay_p99_s = 0;
+  // Live overload (max_lag_ms): what was shed.
+  std::uint64_t shed_events = 0;
+  std::uint64_t shed_batches = 0;
   std::string summary_json;  // what --summary writes
   std::vector<BackendFigure> backend_figures;  // the backend's own figures (also in the summary)
 };

@@ -235,6 +235,10 @@ backends_section() {
   echo "| opencl on PoCL >= 1.0x the reference on AprilTag and dense-64 | in memory: AprilTag ${oa:-?}x, dense-64 ${od:-?}x; whole process (PoCL's start-up included): AprilTag ${wa:-?}x, dense-64 ${wd:-?}x | $(if [ "$(met "$oa" 1.0)" = yes ] && [ "$(met "$od" 1.0)" = yes ]; then echo yes; else echo no; fi) (in memory) |"
 }
 
+# scripts/latency.sh's block of the current file, before it is rewritten.
+latency_block=""
+[ -f "$out" ] && latency_block=$(sed -n '/<!-- latency:begin/,/<!-- latency:end/p' "$out")
+
 {
   echo "# Performance"
   echo
@@ -336,6 +340,11 @@ backends_section() {
   echo "build-bench/bench/bench_tbb --input FILE.bin --repetitions 7 --benchmark_enable_random_interleaving=true"
   echo "build-bench/bench/core_latency          # the round trip of a cache line between CPU 0 and the others"
   echo '```'
+  # The live latency table is scripts/latency.sh's: kept as it was.
+  if [ -n "$latency_block" ]; then
+    echo
+    echo "$latency_block"
+  fi
   if [ -f docs/performance-notes.md ]; then
     echo
     cat docs/performance-notes.md

@@ -53,15 +53,18 @@ void TrackerCore::label(Label l, std::int64_t object) {
 
 void TrackerCore::commit_rejected(const Event&) { label(Label::Filtered, -1); }
 
-void TrackerCore::commit_rejected_run(std::uint64_t n) {
-  if (n == 0) return;
+void TrackerCore::label_run(Label l, std::uint64_t n) {
   if (label_observer_) {
-    for (std::uint64_t i = 0; i < n; ++i) label(Label::Filtered, -1);
+    for (std::uint64_t i = 0; i < n; ++i) label(l, -1);
     return;
   }
-  counts_.by_label[static_cast<int>(Label::Filtered)] += n;
+  counts_.by_label[static_cast<int>(l)] += n;
   counts_.events += n;
 }
+
+void TrackerCore::commit_rejected_run(std::uint64_t n) { label_run(Label::Filtered, n); }
+
+void TrackerCore::commit_shed_run(std::uint64_t n) { label_run(Label::Dropped, n); }
 
 void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
   if (v.line_matches == 1) {

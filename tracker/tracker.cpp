@@ -29,6 +29,12 @@ void Tracker::push(const EventBatch& events) {
   }
 }
 
+void Tracker::shed(const EventBatch& events) {
+  if (events.empty()) return;
+  core_.commit_shed_run(events.size());
+  core_.advance_to(events.t.back());
+}
+
 void Tracker::finish() { core_.finish(); }
 
 }  // namespace pltrack

@@ -20,6 +20,11 @@ class Tracker {
 
   // Events must be in time order, also across calls, and inside the sensor.
   void push(const EventBatch& events);
+  // Events in their place in the stream that the tracker is not to see
+  // (live overload): labelled Dropped, unfiltered, untracked. Time goes on:
+  // the ticks up to the last of them run (an eventless stretch), so their
+  // rows come now, not after the shedding.
+  void shed(const EventBatch& events);
   void finish();
 
   const TrackerCore& core() const { return core_; }

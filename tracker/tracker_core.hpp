@@ -94,6 +94,9 @@ class TrackerCore {
   void commit_rejected(const Event& e);
   // commit_rejected for the next n events, all rejected by the filter.
   void commit_rejected_run(std::uint64_t n);
+  // The next n events were shed unseen (live overload, --max-lag-ms): each
+  // is labelled Dropped; neither the filter nor the tracker saw them.
+  void commit_shed_run(std::uint64_t n);
   // Whether labels go anywhere. If not, the order of commit_rejected calls
   // among the others does not matter (only their number), and a commit loop
   // may sum its rejected runs and commit them once.
@@ -119,6 +122,7 @@ class TrackerCore {
  private:
   // commit.cpp
   void label(Label l, std::int64_t object);
+  void label_run(Label l, std::uint64_t n);  // n events with label l and no object
   void join_line(int index, const Event& e);
   void join_clusters(const Event& e, const MatchVerdict& v);
   void try_promotion(int cluster_index, Micros t);

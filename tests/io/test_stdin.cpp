@@ -264,6 +264,78 @@ TEST(Stdin, AnyArrivalPatternGivesTheFilesBytes) {
   EXPECT_GT(rows, 100u) << "the recordings gave tracks to compare";
 }
 
+// Overload mode: chunks that come too far behind the stream are shed whole,
+// every event still has its label (shed ones "dropped"), and the summary
+// counts them. A stream clock running 1000x faster than the pipe delivers
+// makes every chunk after the first ones late. Without the flag nothing is
+// shed (the file's bytes, AnyArrivalPatternGivesTheFilesBytes); with a file
+// the flag is refused.
+TEST(Stdin, OverloadShedsWholeChunksAndLabelsThemDropped) {
+  TempDir d;
+  ASSERT_EQ(sh(d, "\"$P\" simulate powerline-flight --duration 2 --out " + q(d.file("f.bin")) + " --quiet").rc, 0);
+  const ShellRun file = sh(d, "\"$P\" track " + q(d.file("f.bin")) + " --quiet --summary " + q(d.file("s1.json")));
+  ASSERT_EQ(file.rc, 0) << file.err;
+  const ShellRun r = sh(d, "cat " + q(d.file("f.bin")) + " | \"$P\" track - --max-lag-ms 5 --stream-speed 1000 --quiet --labels " +
+                               q(d.file("l.csv")) + " --summary " + q(d.file("s2.json")));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string s1 = read_bytes(d.file("s1.json")), s2 = read_bytes(d.file("s2.json"));
+  const auto number = [](const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1LL : std::stoll(json.substr(at + key.size() + 4));
+  };
+  const long long events = number(s1, "events"), shed = number(s2, "shed_events");
+  EXPECT_EQ(number(s2, "events"), events) << "every event is accounted for";
+  EXPECT_GT(shed, 0);
+  EXPECT_LT(shed, events) << "the first chunks are on time";
+  EXPECT_GT(number(s2, "shed_batches"), 0);
+  EXPECT_GE(number(s2, "dropped"), shed) << "shed events are labelled dropped";
+  EXPECT_EQ(number(s1, "shed_events"), -1) << "no shedding members without the flag";
+  const std::string labels = read_bytes(d.file("l.csv"));
+  EXPECT_EQ(static_cast<long long>(std::count(labels.begin(), labels.end(), '\n')), events + 1) << "one label per event";
+  const ShellRun refused = sh(d, "\"$P\" track " + q(d.file("f.bin")) + " --max-lag-ms 5");
+  EXPECT_EQ(refused.rc, 2);
+  EXPECT_NE(refused.err.find("live input"), std::string::npos) << refused.err;
+}
+
+// pltrack replay: the recording at its own pace (times --speed) on standard
+// output; piped into the tracker it gives the file's tracks.
+TEST(Replay, AtTheRecordingsPaceIntoTheTrackerGivesTheFilesTracks) {
+  TempDir d;
+  ASSERT_EQ(sh(d, "\"$P\" simulate powerline-flight --duration 1 --out " + q(d.file("f.bin")) + " --quiet").rc, 0);
+  ASSERT_EQ(sh(d, "\"$P\" track " + q(d.file("f.bin")) + " --quiet --tracks " + q(d.file("t1.csv"))).rc, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ShellRun r = sh(d, "\"$P\" replay " + q(d.file("f.bin")) + " --speed 2 | \"$P\" track - --tracks - --quiet");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out, read_bytes(d.file("t1.csv")));
+  EXPECT_GE(wall, 0.45) << "1 s of stream at 2x takes half a second";
+  EXPECT_NE(r.err.find("events replayed (1.000 s of stream at 2x)"), std::string::npos) << r.err;
+}
+
+TEST(Replay, FromToLoopAndText) {
+  TempDir d;
+  ASSERT_EQ(sh(d, "\"$P\" simulate powerline-flight --duration 1 --out " + q(d.file("f.bin")) + " --quiet").rc, 0);
+  const ShellRun part = sh(d, "\"$P\" replay " + q(d.file("f.bin")) + " --speed 20 --from 0.25 --to 0.5 --format txt --quiet");
+  ASSERT_EQ(part.rc, 0) << part.err;
+  ASSERT_FALSE(part.out.empty());
+  const double first = std::stod(part.out.substr(0, part.out.find(' ')));
+  const std::size_t last_line = part.out.rfind('\n', part.out.size() - 2) + 1;
+  const double last = std::stod(part.out.substr(last_line, part.out.find(' ', last_line) - last_line));
+  EXPECT_GE(first, 0.25);
+  EXPECT_LT(first, 0.251);
+  EXPECT_LT(last, 0.5);
+  EXPECT_GT(last, 0.499);
+  // Three passes: three times the events, in time order (the .bin writer refuses anything else).
+  ASSERT_EQ(sh(d, "\"$P\" replay " + q(d.file("f.bin")) + " --speed 50 --loop 3 --quiet > " + q(d.file("three.bin"))).rc, 0);
+  const ShellRun one = sh(d, "\"$P\" info " + q(d.file("f.bin")));
+  const ShellRun three = sh(d, "\"$P\" info " + q(d.file("three.bin")));
+  ASSERT_EQ(three.rc, 0) << three.err;
+  const auto events = [](const std::string& json) { return std::stoll(json.substr(json.find("\"events\": ") + 10)); };
+  EXPECT_EQ(events(three.out), 3 * events(one.out));
+  EXPECT_EQ(sh(d, "\"$P\" replay " + q(d.file("f.bin")) + " --speed 0").rc, 2);
+  EXPECT_EQ(sh(d, "\"$P\" replay " + q(d.file("f.bin")) + " --from 0.5 --to 0.2").rc, 2);
+}
+
 // Rows come out while the pipe is still open: the first row is written
 // before the second half of the recording is sent (5 s later).
 TEST(Stdin, TracksToStdoutComeWhileInputStillArrives) {
