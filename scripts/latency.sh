@@ -56,6 +56,25 @@ for in in "$flight" "$dense"; do
     done
   done
 done
+# Overload: a gen4 scene (1280x720, 256 lines, 24 M events/s) at three
+# times what the tracker can do, with --max-lag-ms 50, for 10 s and 60 s.
+# The robust preset (about 4 M events/s here): three times the paper
+# preset's rate is more than the replay itself can write on 2 cores.
+gen4="$work/gen4-0.5s.bin"
+[ -f "$gen4" ] || "$pl" simulate dense-64 --seed 1 --duration 0.5 --sensor 1280x720 --set lines=256 \
+  --set speed_px_s=200 --set length_min_px=150 --set length_max_px=400 --set noise_rate=1 --out "$gen4" --quiet
+g_events=$("$pl" info "$gen4" | sed -E 's/.*"events": ([0-9]+).*/\1/')
+g_wall=$( { /usr/bin/time -f %e "$pl" track "$gen4" --preset robust --quiet --summary /dev/null; } 2>&1 | tail -1)
+capacity=$(awk -v e="$g_events" -v w="$g_wall" 'BEGIN {printf "%.0f", e / w}')
+over_rate=$((3 * capacity))
+over_speed=$(awk -v r="$over_rate" -v e="$g_events" 'BEGIN {printf "%.6f", r / (e / 0.5)}')
+over=()
+for wall in 10 60; do
+  line=$("$build/bench/bench_latency" "$pl" "$gen4" "$over_rate" reference --wall "$wall" --from 0 -- \
+    --preset robust --max-lag-ms 50 --stream-speed "$over_speed")
+  echo "latency.sh: overload $wall s: $line" >&2
+  over+=("$wall $line")
+done
 rt_after=$("$build/bench/core_latency" --max-pairs 1 | awk '{print $3}')
 table=$(
   echo "<!-- latency:begin (scripts/latency.sh) -->"
@@ -71,11 +90,24 @@ table=$(
   echo "$(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')),"
   echo "core-to-core round trip ${rt_before} ns before, ${rt_after} ns after."
   echo
-  echo "| input | events/s | backend | ticks | median ms | p99 ms | max ms | CPU load | replay late ms |"
-  echo "|---|---:|---|---:|---:|---:|---:|---:|---:|"
+  echo "| input | events/s | backend | ticks | median ms | p99 ms | max ms | p99 from the write ms | CPU load | replay late ms |"
+  echo "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"
   for r in "${rows[@]}"; do
-    read -r f rate be ticks med p99 max cpu late _ <<<"$r"
-    echo "| $(basename "$f") | $rate | $be | $ticks | $med | $p99 | $max | $cpu | $late |"
+    read -r f rate be ticks med p99 max cpu late rss smed sp99 <<<"$r"
+    echo "| $(basename "$f") | $rate | $be | $ticks | $med | $p99 | $max | $sp99 | $cpu | $late |"
+  done
+  echo
+  echo "Overload (\`--max-lag-ms 50\`): $(basename "$gen4"), the robust preset, whose whole run takes"
+  echo "${g_wall} s here (${capacity} events/s), replayed at three times that (${over_rate} events/s,"
+  echo "looped); \`--stream-speed ${over_speed}\` tells the tracker the replay's pace. Delays from"
+  echo "the schedule (the replay itself, sharing the 2 CPUs, falls behind it by up to the"
+  echo "replay's lateness) and from the write that carried the tick's first later event."
+  echo
+  echo "| replay s | ticks | median ms | p99 ms | max ms | p99 from the write ms | replay late ms | peak RSS MB |"
+  echo "|---:|---:|---:|---:|---:|---:|---:|---:|"
+  for r in "${over[@]}"; do
+    read -r wall f rate be ticks med p99 max cpu late rss smed sp99 <<<"$r"
+    echo "| $wall | $ticks | $med | $p99 | $max | $sp99 | $late | $rss |"
   done
   echo
   echo "Reproduce: \`scripts/latency.sh\`; one cell:"
