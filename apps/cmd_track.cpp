@@ -40,7 +40,8 @@ int cmd_track(Args& args) {
   TrackOptions o;
   o.reader = take_reader_options(args);
   o.params = take_params(args);
-  o.backend = args.value("--backend").value_or("reference");
+  // auto (the default): the fastest backend this machine has; the outputs are the same.
+  o.backend = BackendFactory::resolve(args.value("--backend").value_or("auto"));
   if (auto b = args.value("--batch")) {
     try {
       const long long n = std::stoll(*b);
@@ -59,6 +60,8 @@ int cmd_track(Args& args) {
     if (o.backend_options.threads < 1) throw UsageError("--threads must be >= 1");
     if (o.backend != "tbb") throw UsageError("--threads applies to --backend tbb only");
   }
+  o.backend_options.tbb_fine = args.flag("--tbb-fine");
+  if (o.backend_options.tbb_fine && o.backend != "tbb") throw UsageError("--tbb-fine applies to --backend tbb only");
   if (auto d = args.value("--device")) {
     try {
       o.backend_options.device = std::stoi(*d);

@@ -19,8 +19,13 @@ constexpr Entry kOptions[] = {
     {"info", PLTRACK_READER_OPTIONS},
     {"track",
      PLTRACK_READER_OPTIONS
-     "  --backend NAME       reference, opencl or tbb, where built in (default: reference)\n"
+     "  --backend NAME       auto, reference, opencl or tbb, where built in (default: auto: opencl where\n"
+     "                       there is a GPU, tbb with 2 or more hardware threads, else reference; the\n"
+     "                       outputs are the same, the summary's \"backend\" says which ran)\n"
      "  --threads N          tbb backend: worker threads (default: all hardware threads)\n"
+     "  --tbb-fine           tbb backend: also match microbatches and run the ticks' per-line work on\n"
+     "                       helper threads (faster only where the cores pass data quickly; docs/tbb.md)\n"
+     "                       (default: off, decoding and filtering ahead on one worker)\n"
      "  --batch N            most events per microbatch (default: 65536)\n"
      "  --device N           OpenCL device, as numbered by `pltrack devices` (default:\n"
      "                       $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)\n"

@@ -1,9 +1,13 @@
 #include "pipeline/backends.hpp"
 
+#include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 #include "reference/reference_backend.hpp"
 #ifdef PLTRACK_HAVE_OPENCL
+#include "host/device_list.hpp"
 #include "host/opencl_backend.hpp"
 #endif
 #ifdef PLTRACK_HAVE_TBB
@@ -16,7 +20,7 @@ BackendFactory::BackendFactory(BackendOptions options) : options_(std::move(opti
 BackendFactory::~BackendFactory() = default;
 
 std::vector<std::string> BackendFactory::available() {
-  std::vector<std::string> names = {"reference"};
+  std::vector<std::string> names = {"auto", "reference"};
 #ifdef PLTRACK_HAVE_TBB
   names.push_back("tbb");
 #endif
@@ -26,11 +30,50 @@ std::vector<std::string> BackendFactory::available() {
   return names;
 }
 
-std::unique_ptr<Backend> BackendFactory::make(const std::string& name, SensorSize sensor, const Params& params) {
+namespace {
+
+#ifdef PLTRACK_HAVE_OPENCL
+// Whether an OpenCL GPU may be here, without bringing up a platform (that
+// costs 40 ms with PoCL, more than a short run): an ICD other than PoCL's,
+// PoCL's CUDA driver (a Jetson), or an NVIDIA device node; then the devices
+// are listed to be sure.
+bool gpu_present() {
+  if (std::getenv("PLTRACK_OPENCL_DEVICE")) return true;  // the user named one
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  bool maybe = fs::exists("/dev/nvidia0", ec) || fs::exists("/dev/nvhost-ctrl-gpu", ec) || fs::exists("/dev/kfd", ec);
+  for (const auto& e : fs::directory_iterator("/etc/OpenCL/vendors", ec)) {
+    const std::string f = e.path().filename().string();
+    if (f.find("pocl") == std::string::npos) maybe = true;
+  }
+  if (const char* d = std::getenv("POCL_DEVICES"); d && std::string(d).find("cuda") != std::string::npos) maybe = true;
+  if (!maybe) return false;
+  for (const opencl::DeviceEntry& d : opencl::enumerate_devices()) {
+    if (d.device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU) return true;
+  }
+  return false;
+}
+#endif
+
+}  // namespace
+
+std::string BackendFactory::resolve(const std::string& name) {
+  if (name != "auto") return name;
+#ifdef PLTRACK_HAVE_OPENCL
+  if (gpu_present()) return "opencl";
+#endif
+#ifdef PLTRACK_HAVE_TBB
+  if (std::thread::hardware_concurrency() >= 2) return "tbb";
+#endif
+  return "reference";
+}
+
+std::unique_ptr<Backend> BackendFactory::make(const std::string& requested, SensorSize sensor, const Params& params) {
+  const std::string name = resolve(requested);
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
 #ifdef PLTRACK_HAVE_TBB
   if (name == "tbb") {
-    TbbOptions to;
+    TbbOptions to = options_.tbb_fine ? TbbOptions::fine() : TbbOptions{};
     to.threads = options_.threads;
     return std::make_unique<TbbBackend>(sensor, params, to);
   }

@@ -19,6 +19,7 @@ class Runtime;
 
 struct BackendOptions {
   int threads = 0;          // tbb backend: worker threads (0: every hardware thread)
+  bool tbb_fine = false;    // tbb backend: the fine-grained design (TbbOptions::fine)
   int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
   // OpenCL: microbatches with fewer filtered events are matched on the host
@@ -38,8 +39,14 @@ class BackendFactory {
   // the backend cannot start (no OpenCL device, kernels that do not build).
   std::unique_ptr<Backend> make(const std::string& name, SensorSize sensor, const Params& params);
 
-  // The names this build knows, in the order `--help` lists them.
+  // The names this build knows, in the order `--help` lists them ("auto"
+  // first: it names one of the others).
   static std::vector<std::string> available();
+  // The backend "auto" stands for on this machine: opencl where a GPU is
+  // (or PLTRACK_OPENCL_DEVICE names a device), tbb with 2 or more hardware
+  // threads, else reference. Outputs are the same whichever runs: this is
+  // only a speed choice. Any other name is returned as it is.
+  static std::string resolve(const std::string& name);
 
  private:
   BackendOptions options_;

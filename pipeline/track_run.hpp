@@ -22,7 +22,7 @@ struct TrackOptions {
   std::string input;
   io::ReaderOptions reader;
   Params params;
-  std::string backend = "reference";
+  std::string backend = "auto";  // BackendFactory::resolve
   std::size_t batch = kDefaultMicrobatch;  // max events per microbatch (core/batching.hpp)
   BackendOptions backend_options;
   std::string tracks_path;      // empty: not written; "-": standard output, per tick

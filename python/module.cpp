@@ -234,13 +234,13 @@ PYBIND11_MODULE(pltrack, m) {
   m.def("info", &read_info, py::arg("path"), py::arg("sensor") = py::none(), py::arg("drop_invalid") = false,
         "The figures of an event file, as `pltrack info` prints them (dict).");
   m.def("track", &track_events, py::arg("source"), py::kw_only(), py::arg("sensor") = py::none(),
-        py::arg("backend") = "reference", py::arg("params") = py::none(), py::arg("batch") = py::none(),
+        py::arg("backend") = "auto", py::arg("params") = py::none(), py::arg("batch") = py::none(),
         py::arg("labels") = true, py::arg("drop_invalid") = false,
         "Tracks lines in an event file (path) or an events array; keyword overrides set parameters by name.");
 
   py::class_<StreamTracker>(m, "Tracker", "Streaming tracker: push(events) returns the new track rows")
       .def(py::init<py::handle, const std::string&, py::handle, std::optional<std::size_t>, bool, bool, const py::kwargs&>(),
-           py::kw_only(), py::arg("sensor") = py::none(), py::arg("backend") = "reference",
+           py::kw_only(), py::arg("sensor") = py::none(), py::arg("backend") = "auto",
            py::arg("params") = py::none(), py::arg("batch") = py::none(), py::arg("labels") = false,
            py::arg("drop_invalid") = false)
       .def("push", &StreamTracker::push, py::arg("events"),

@@ -183,6 +183,7 @@ void TbbBackend::Loop::run(std::size_t n, const Body& body) {
   w.blocks = (n + w.block - 1) / w.block;
   const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(owner_.threads_ - 1), w.blocks - 1);
   const auto help = [](LoopWindow& lw) { help_loop(lw); };
+  ++owner_.counters_.handoffs;
   owner_.share(owner_.open_loop_, w, helpers, help, [&] { help_loop(w); });
   if (w.error) std::rethrow_exception(w.error);
 }
@@ -431,6 +432,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   // Helpers are a task per helper (a worker waiting in the arena takes it)
   // and the worker filtering ahead, which looks for this window between
   // slices of its batch (help_open_window).
+  ++counters_.handoffs;
   share(open_window_, window, helpers, [this](Window& w) { help(w); }, commit_all);
 }
 
@@ -440,7 +442,8 @@ std::vector<BackendFigure> TbbBackend::figures() const {
           {"tbb_filter_tiles", static_cast<std::int64_t>(tiles_ ? tiles_->tiles() : 0)},
           {"tbb_grid_builds", counters_.grid_builds},
           {"tbb_match_chunks", counters_.match_chunks},
-          {"tbb_new_object_tests", counters_.new_object_tests}};
+          {"tbb_new_object_tests", counters_.new_object_tests},
+          {"tbb_handoffs", counters_.handoffs}};
 }
 
 }  // namespace pltrack

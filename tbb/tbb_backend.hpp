@@ -40,28 +40,40 @@ struct TbbOptions {
   // thread, each of min_chunk .. chunk events (chunk alone if smaller).
   std::size_t chunk = 1024;
   std::size_t min_chunk = 64;
-  // Microbatches of fewer events the committer matches alone: a helper
-  // that has to be woken arrives after it would have been done (the
-  // sparse flight's microbatches hold about 700 events). 1024 rather than
-  // 2048: dense-64 2.5 % faster by wall time, the flight the same by wall
-  // time and 8-15 % more CPU time (docs/tbb.md).
-  std::size_t helper_min_events = 1024;
+  // Microbatches of fewer events the committer matches alone. The default
+  // (never: every microbatch on the calling thread) is the coarse design:
+  // the only hand-over between threads is one per read chunk (decoded and
+  // filtered ahead, tbb/feed.hpp), so the speed-up does not follow how fast
+  // the cores pass cache lines to each other (docs/tbb.md, "Cost model").
+  // fine() turns on helpers for microbatches from 1024 events (chunks of
+  // 64-1024 events, claimed and published through shared counters): faster
+  // where the round trip between the cores is short, slower where it is long.
+  std::size_t helper_min_events = static_cast<std::size_t>(-1);
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
   // The ticks' per-line work goes to the arena from this much work on
-  // (ParallelLoop::min_work; 0: always). 4096 rather than 16384 since the
-  // committer matches from the back (it takes up the slack the helper
-  // leaves): the 60 s flight 4 % faster by wall time at the same CPU time,
-  // dense-64 1 % (docs/tbb.md).
-  std::uint64_t loop_min_work = 4096;
+  // (ParallelLoop::min_work; 0: always). Default: never (the coarse
+  // design); fine(): 4096.
+  std::uint64_t loop_min_work = static_cast<std::uint64_t>(-1);
   // With its ring of batches full, the worker that decodes and filters
   // ahead (tbb/feed.cpp) keeps looking for a window to help, a pause
-  // between looks, until this many looks in a row found none (about 0.1 ms;
-  // each window it helps starts the count again), instead of going back to
-  // the arena at once: asleep there it came 15 us into the ticks' per-line
-  // loops on average, a third of a loop. 0: back at once.
-  std::size_t linger_polls = 2048;
+  // between looks, until this many looks in a row found none (fine(): 2048,
+  // about 0.1 ms), instead of going back to the arena at once. Default 0:
+  // back at once (nothing to help in the coarse design, and a spinning
+  // worker costs CPU on a trickle of live events).
+  std::size_t linger_polls = 0;
+
+  // The fine-grained design (the default until 2026-12-24, `--tbb-fine`):
+  // match helpers per microbatch and the ticks' per-line loops on the arena.
+  static TbbOptions fine(int threads = 0) {
+    TbbOptions o;
+    o.threads = threads;
+    o.helper_min_events = 1024;
+    o.loop_min_work = 4096;
+    o.linger_polls = 2048;
+    return o;
+  }
 };
 
 struct TbbCounters {
@@ -69,6 +81,10 @@ struct TbbCounters {
   std::uint64_t match_chunks = 0;
   std::uint64_t events_by_committer = 0;  // matched by the committer itself: schedule-dependent, not in the summary
   std::uint64_t new_object_tests = 0;
+  // Hand-overs between threads the run asked for: read chunks decoded and
+  // filtered ahead, match windows and per-line loops shared with helpers
+  // (each is one wake-up and one wait; independent of the schedule).
+  std::uint64_t handoffs = 0;
 };
 
 class TbbBackend final : public Backend {
@@ -102,7 +118,10 @@ class TbbBackend final : public Backend {
   // filtered batch only later.
   bool help_open_window();
   std::size_t linger_polls() const { return options_.linger_polls; }
-  void use_verdicts(std::vector<std::uint8_t>* pass) { ahead_ = pass; }
+  void use_verdicts(std::vector<std::uint8_t>* pass) {
+    ahead_ = pass;
+    ++counters_.handoffs;  // a batch filtered on the other thread
+  }
 
  private:
   struct Chunk;

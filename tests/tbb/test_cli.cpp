@@ -2,6 +2,10 @@
 // backend's figures in the summary, clear usage errors.
 #include <gtest/gtest.h>
 
+#include <thread>
+
+#include "pipeline/backends.hpp"
+
 #include "tests/support/cli.hpp"
 
 namespace pltrack {
@@ -40,7 +44,7 @@ TEST(TbbCli, BadThreadsFailClearly) {
   PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
   test::TempDir tmp;
   const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
-  for (const char* bad : {"--backend tbb --threads 0", "--backend tbb --threads x", "--threads 2"}) {
+  for (const char* bad : {"--backend tbb --threads 0", "--backend tbb --threads x", "--backend reference --threads 2"}) {
     const auto r = test::run_cli("track " + in + " " + bad, tmp);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("--threads"), std::string::npos) << bad << ": " << r.err;
@@ -48,6 +52,25 @@ TEST(TbbCli, BadThreadsFailClearly) {
   const auto u = test::run_cli("track " + in + " --backend nope", tmp);
   EXPECT_NE(u.code, 0);
   EXPECT_NE(u.err.find("tbb"), std::string::npos) << "the error lists the tbb backend: " << u.err;
+}
+
+// The default backend, auto, is tbb on a machine with 2 or more hardware
+// threads and no GPU: the summary and the stderr line say so.
+TEST(TbbCli, AutoRunsTbbWithTwoThreadsAndSaysSo) {
+  PLTRACK_REQUIRE_DATA("ecd/shapes_rotation.txt");
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one hardware thread: auto is the reference";
+  if (BackendFactory::resolve("auto") == "opencl") GTEST_SKIP() << "a GPU is here: auto is opencl";
+  test::TempDir tmp;
+  const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
+  const auto r = test::run_cli("track " + in + " --summary " + tmp.file("s.json"), tmp);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(test::read_file(tmp.file("s.json")).find("\"backend\": \"tbb\""), std::string::npos);
+  EXPECT_NE(r.err.find("(tbb backend)"), std::string::npos) << r.err;
+  const auto ref = test::run_cli("track " + in + " --backend reference --tracks " + tmp.file("t1.csv"), tmp);
+  const auto aut = test::run_cli("track " + in + " --tracks " + tmp.file("t2.csv"), tmp);
+  ASSERT_EQ(ref.code, 0);
+  ASSERT_EQ(aut.code, 0);
+  EXPECT_EQ(test::read_file(tmp.file("t2.csv")), test::read_file(tmp.file("t1.csv")));
 }
 
 TEST(TbbCli, HelpNamesTheOptions) {
