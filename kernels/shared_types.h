@@ -12,7 +12,10 @@
 #ifndef PLTRACK_SHARED_TYPES_H
 #define PLTRACK_SHARED_TYPES_H
 
-#if defined(__OPENCL_VERSION__)
+/* OpenCL C: drivers define __OPENCL_VERSION__; clang's own OpenCL front end
+ * (the GPU compile check, tests/opencl/gpu_compile) defines only
+ * __OPENCL_C_VERSION__. */
+#if defined(__OPENCL_VERSION__) || defined(__OPENCL_C_VERSION__)
 typedef int pl_i32;
 typedef uint pl_u32;
 typedef long pl_i64;
