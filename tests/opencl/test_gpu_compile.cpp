@@ -5,9 +5,9 @@
 // 64-bit float operation: the kernels stay OpenCL C 1.2, float only.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -24,8 +24,31 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::size_t count(const std::string& text, const std::regex& re) {
-  return static_cast<std::size_t>(std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
+// Occurrences of `word` not continued by a letter, digit or '_' (a type or an
+// instruction suffix, not part of a longer name). No std::regex: GCC 12 warns
+// inside it under ASan.
+std::size_t count_word(const std::string& text, const std::string& word, bool at_line_start = false) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    const std::size_t end = at + word.size();
+    const bool cont = end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_');
+    const bool before_ok = !std::isalnum(static_cast<unsigned char>(word[0])) || at == 0 ||
+                           !(std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '_');
+    const bool start_ok = !at_line_start || at == 0 || text[at - 1] == '\n';
+    n += !cont && before_ok && start_ok;
+  }
+  return n;
+}
+
+// __kernel void, with any blanks between.
+std::size_t count_kernels(const std::string& text) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find("__kernel"); at != std::string::npos; at = text.find("__kernel", at + 1)) {
+    std::size_t k = at + 8;
+    while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+    n += text.compare(k, 4, "void") == 0;
+  }
+  return n;
 }
 
 struct Target {
@@ -41,10 +64,9 @@ TEST(GpuCompile, KernelsCompileForNvidiaAndAmdWithoutDoubles) {
   const std::string program = opencl::program_text(opencl::kernel_sources(""));
   const std::string src = d.file("program.cl");
   std::ofstream(src) << program;
-  const std::size_t kernels = count(program, std::regex(R"(__kernel\s+void)"));
+  const std::size_t kernels = count_kernels(program);
   ASSERT_GT(kernels, 10u);
-  for (const Target& t : {Target{"nvptx64-nvidia-cuda", "", R"(\.f64\b)"},
-                          Target{"amdgcn-amd-amdhsa", "gfx900", R"(_f64\b)"}}) {
+  for (const Target& t : {Target{"nvptx64-nvidia-cuda", "", ".f64"}, Target{"amdgcn-amd-amdhsa", "gfx900", "_f64"}}) {
     SCOPED_TRACE(t.triple);
     const std::string base = clang + " -x cl -cl-std=CL1.2 -target " + t.triple + (*t.cpu ? std::string(" -mcpu=") + t.cpu : "") +
                              " -nogpulib -O2 -S '" + src + "'";
@@ -53,9 +75,9 @@ TEST(GpuCompile, KernelsCompileForNvidiaAndAmdWithoutDoubles) {
     ASSERT_EQ(std::system((base + " -emit-llvm -o '" + ir + "' 2>'" + err + "'").c_str()), 0) << read_text(err);
     ASSERT_EQ(std::system((base + " -o '" + as + "' 2>'" + err + "'").c_str()), 0) << read_text(err);
     const std::string llvm = read_text(ir), assembly = read_text(as);
-    EXPECT_EQ(count(llvm, std::regex(R"(^define .*)", std::regex::multiline)), kernels) << "every kernel, and nothing else, as a function";
-    EXPECT_EQ(count(llvm, std::regex(R"(\bdouble\b)")), 0u) << "a double in the LLVM IR";
-    EXPECT_EQ(count(assembly, std::regex(t.f64_in_asm)), 0u) << "a 64-bit float instruction";
+    EXPECT_EQ(count_word(llvm, "define", true), kernels) << "every kernel, and nothing else, as a function";
+    EXPECT_EQ(count_word(llvm, "double"), 0u) << "a double in the LLVM IR";
+    EXPECT_EQ(count_word(assembly, t.f64_in_asm), 0u) << "a 64-bit float instruction";
   }
 }
 
