@@ -60,8 +60,11 @@ int cmd_track(Args& args) {
     if (o.backend_options.threads < 1) throw UsageError("--threads must be >= 1");
     if (o.backend != "tbb") throw UsageError("--threads applies to --backend tbb only");
   }
-  o.backend_options.tbb_fine = args.flag("--tbb-fine");
-  if (o.backend_options.tbb_fine && o.backend != "tbb") throw UsageError("--tbb-fine applies to --backend tbb only");
+  if (auto d = args.value("--tbb-design")) {
+    if (*d != "coarse" && *d != "medium" && *d != "fine") throw UsageError("--tbb-design must be coarse, medium or fine");
+    if (o.backend != "tbb") throw UsageError("--tbb-design applies to --backend tbb only");
+    o.backend_options.tbb_design = *d;
+  }
   if (auto d = args.value("--device")) {
     try {
       o.backend_options.device = std::stoi(*d);

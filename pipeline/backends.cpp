@@ -73,8 +73,7 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& requested, Sens
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
 #ifdef PLTRACK_HAVE_TBB
   if (name == "tbb") {
-    TbbOptions to = options_.tbb_fine ? TbbOptions::fine() : TbbOptions{};
-    to.threads = options_.threads;
+    const TbbOptions to = TbbOptions::design(options_.tbb_design, options_.threads);
     return std::make_unique<TbbBackend>(sensor, params, to);
   }
 #endif

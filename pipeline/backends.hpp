@@ -19,7 +19,7 @@ class Runtime;
 
 struct BackendOptions {
   int threads = 0;          // tbb backend: worker threads (0: every hardware thread)
-  bool tbb_fine = false;    // tbb backend: the fine-grained design (TbbOptions::fine)
+  std::string tbb_design = "medium";  // tbb backend: coarse, medium or fine (TbbOptions::design)
   int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
   // OpenCL: microbatches with fewer filtered events are matched on the host

@@ -47,6 +47,15 @@ constexpr std::size_t kFilterSlice = 1024;
 
 }  // namespace
 
+TbbOptions TbbOptions::design(const std::string& name, int threads) {
+  if (name == "coarse") return coarse(threads);
+  if (name == "fine") return fine(threads);
+  if (name != "medium") throw std::invalid_argument("unknown tbb design \"" + name + "\" (coarse, medium or fine)");
+  TbbOptions o;
+  o.threads = threads;
+  return o;
+}
+
 TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions& options)
     : params_(params),
       options_(options),
@@ -175,7 +184,7 @@ void TbbBackend::Loop::run(std::size_t n, const Body& body) {
   // parallel_for's iterations would wait until that worker's batch is done.
   // Bodies get their thread's arena index as slot (distinct at any time).
   if (n == 0) return;
-  const std::size_t per = 4 * static_cast<std::size_t>(owner_.threads_);
+  const std::size_t per = std::max<std::size_t>(1, owner_.options_.loop_blocks_per_thread) * static_cast<std::size_t>(owner_.threads_);
   LoopWindow w;
   w.body = &body;
   w.n = n;
@@ -212,6 +221,10 @@ void TbbBackend::sync_grid(const TrackerCore& core, Micros t_first) {
 
 void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
   const std::uint8_t* pass = pass_->data();
+  // Publication costs the committer a cache line from this core: every
+  // publish_every events (the default 64: with each piece), or once at the end.
+  const std::size_t every = std::max<std::size_t>(options_.publish_every, 1);
+  std::size_t publish_at = every > c.end - c.begin ? c.end : c.begin + every;
   for (std::size_t from = c.begin; from < c.end; from += kPublishEvery) {
     const std::size_t to = std::min(c.end, from + kPublishEvery);
     // The passed events of the piece listed first, without a branch (a
@@ -227,7 +240,10 @@ void TbbBackend::match_chunk(const EventBatch& ev, Chunk& c) const {
       grid_.match(ev[c.begin + listed[j]], v);
       c.codes[listed[j]] = VerdictCodes::pack(v);
     }
-    c.ready.store(to - c.begin, std::memory_order_release);
+    if (to >= publish_at) {
+      c.ready.store(to - c.begin, std::memory_order_release);
+      publish_at = every > c.end - to ? c.end : to + every;
+    }
     if (c.overtaken.load(std::memory_order_relaxed)) return;
   }
 }
@@ -391,7 +407,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   // committer also in the short microbatches of a sparse scene.
   const std::size_t size =
       threads_ == 1 ? options_.chunk
-                    : std::clamp<std::size_t>(n / (8 * static_cast<std::size_t>(threads_)),
+                    : std::clamp<std::size_t>(n / (std::max<std::size_t>(1, options_.chunks_per_thread) * static_cast<std::size_t>(threads_)),
                                               std::min(options_.min_chunk, options_.chunk), options_.chunk);
   const std::size_t nchunks = (n + size - 1) / size;
   while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());

@@ -19,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tbb/match_grid.hpp"
@@ -36,44 +37,63 @@ struct TbbOptions {
   int tile_filter_min_threads = 8;
   int tile_px = 32;           // filter tiles
   int cell_px = 16;           // match grid cells
-  // Events per match task: a microbatch is cut into about 8 chunks per
-  // thread, each of min_chunk .. chunk events (chunk alone if smaller).
-  std::size_t chunk = 1024;
-  std::size_t min_chunk = 64;
-  // Microbatches of fewer events the committer matches alone. The default
-  // (never: every microbatch on the calling thread) is the coarse design:
-  // the only hand-over between threads is one per read chunk (decoded and
-  // filtered ahead, tbb/feed.hpp), so the speed-up does not follow how fast
-  // the cores pass cache lines to each other (docs/tbb.md, "Cost model").
-  // fine() turns on helpers for microbatches from 1024 events (chunks of
-  // 64-1024 events, claimed and published through shared counters): faster
-  // where the round trip between the cores is short, slower where it is long.
-  std::size_t helper_min_events = static_cast<std::size_t>(-1);
+  // The design (docs/tbb.md, "Three designs"): how much work goes to other
+  // threads, and how often they hand results over. The defaults are the
+  // medium design; coarse() and fine() give the other two.
+  //
+  // Match chunks: a microbatch of helper_min_events or more is cut into
+  // chunks_per_thread chunks per thread, each of min_chunk .. chunk events;
+  // the committer matches the first, helper threads the others (claimed in
+  // order), and a helper publishes its verdicts every publish_every events
+  // (rounded up to 64). Smaller microbatches the committer matches alone.
+  std::size_t chunk = std::size_t{1} << 30;
+  std::size_t min_chunk = 1;
+  std::size_t chunks_per_thread = 2;
+  std::size_t publish_every = 512;
+  std::size_t helper_min_events = 2048;
   // Objects created since the grid was built that the commit tests one by
   // one; beyond this the next microbatch rebuilds the grid.
   std::size_t max_new_objects = 32;
   // The ticks' per-line work goes to the arena from this much work on
-  // (ParallelLoop::min_work; 0: always). Default: never (the coarse
-  // design); fine(): 4096.
-  std::uint64_t loop_min_work = static_cast<std::uint64_t>(-1);
+  // (ParallelLoop::min_work; 0: always), cut into loop_blocks_per_thread
+  // blocks of lines per thread.
+  std::uint64_t loop_min_work = 4096;
+  std::size_t loop_blocks_per_thread = 1;
   // With its ring of batches full, the worker that decodes and filters
   // ahead (tbb/feed.cpp) keeps looking for a window to help, a pause
-  // between looks, until this many looks in a row found none (fine(): 2048,
-  // about 0.1 ms), instead of going back to the arena at once. Default 0:
-  // back at once (nothing to help in the coarse design, and a spinning
-  // worker costs CPU on a trickle of live events).
-  std::size_t linger_polls = 0;
+  // between looks, until this many looks in a row found none (about 0.1 ms;
+  // each window it helps starts the count again), instead of going back to
+  // the arena at once: asleep there it came 15 us into the ticks' per-line
+  // loops on average, a third of a loop. 0: back at once.
+  std::size_t linger_polls = 2048;
 
-  // The fine-grained design (the default until 2026-12-24, `--tbb-fine`):
-  // match helpers per microbatch and the ticks' per-line loops on the arena.
+  // Coarse: the only hand-over is one per read chunk (decoded and filtered
+  // ahead); every microbatch and tick on the calling thread.
+  static TbbOptions coarse(int threads = 0) {
+    TbbOptions o;
+    o.threads = threads;
+    o.helper_min_events = static_cast<std::size_t>(-1);
+    o.loop_min_work = static_cast<std::uint64_t>(-1);
+    o.linger_polls = 0;
+    return o;
+  }
+  // Fine (the default until 2026-12-24): helpers from microbatches of 1024
+  // events, about 8 chunks of 64-1024 events per thread published every 64
+  // events, ticks' loops in 4 blocks per thread.
   static TbbOptions fine(int threads = 0) {
     TbbOptions o;
     o.threads = threads;
+    o.chunk = 1024;
+    o.min_chunk = 64;
+    o.chunks_per_thread = 8;
+    o.publish_every = 64;
     o.helper_min_events = 1024;
-    o.loop_min_work = 4096;
-    o.linger_polls = 2048;
+    o.loop_blocks_per_thread = 4;
     return o;
   }
+  // By name: "coarse", "medium" (the defaults) or "fine"; throws
+  // std::invalid_argument for another.
+  static TbbOptions design(const std::string& name, int threads = 0);
 };
 
 struct TbbCounters {

@@ -73,6 +73,36 @@ TEST(TbbCli, AutoRunsTbbWithTwoThreadsAndSaysSo) {
   EXPECT_EQ(test::read_file(tmp.file("t2.csv")), test::read_file(tmp.file("t1.csv")));
 }
 
+// The three designs give the reference's bytes; they differ in how often
+// work is handed between threads (tbb_handoffs, independent of the schedule):
+// coarse once per read chunk, medium also per large microbatch and tick
+// loop, fine many times more.
+TEST(TbbCli, DesignsGiveTheReferencesBytesAndCountTheirHandOvers) {
+  test::TempDir tmp;
+  const std::string in = tmp.file("d.bin");
+  ASSERT_EQ(test::run_cli("simulate dense-64 --duration 1 --quiet --out " + in, tmp).code, 0);
+  ASSERT_EQ(test::run_cli("track " + in + " --backend reference --quiet --tracks " + tmp.file("t0.csv") + " --labels " +
+                              tmp.file("l0.csv"), tmp).code, 0);
+  const auto handoffs = [&](const std::string& design) {
+    const auto r = test::run_cli("track " + in + " --backend tbb --threads 2 --tbb-design " + design + " --quiet --tracks " +
+                                     tmp.file("t.csv") + " --labels " + tmp.file("l.csv") + " --summary " + tmp.file("s.json"),
+                                 tmp);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::read_file(tmp.file("t.csv")), test::read_file(tmp.file("t0.csv"))) << design;
+    EXPECT_EQ(test::read_file(tmp.file("l.csv")), test::read_file(tmp.file("l0.csv"))) << design;
+    const std::string s = test::read_file(tmp.file("s.json"));
+    const auto at = s.find("\"tbb_handoffs\": ");
+    return at == std::string::npos ? -1LL : std::stoll(s.substr(at + 16));
+  };
+  const long long coarse = handoffs("coarse"), medium = handoffs("medium"), fine = handoffs("fine");
+  EXPECT_GT(coarse, 0);
+  EXPECT_GT(medium, 10 * coarse) << "microbatches and ticks of a dense scene";
+  EXPECT_GT(fine, medium);
+  const auto bad = test::run_cli("track " + in + " --backend tbb --tbb-design nope", tmp);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--tbb-design"), std::string::npos) << bad.err;
+}
+
 TEST(TbbCli, HelpNamesTheOptions) {
   test::TempDir tmp;
   const auto r = test::run_cli("track --help", tmp);
