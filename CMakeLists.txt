@@ -56,6 +56,10 @@ find_package(Threads REQUIRED)
 
 # Everything includes from the project root: "tracker/tracker.hpp", "io/reader.hpp".
 set(PLTRACK_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed trees use lib/ (not Debian's multiarch lib/<triplet>/ under /usr):
+# the same layout for every prefix, as cmake/Install.cmake lists it.
+set(CMAKE_INSTALL_LIBDIR lib)
+include(GNUInstallDirs)
 
 # Bottom to top: each folder depends only on those above it in this list.
 add_subdirectory(core)       # event and time types, batch sizes
@@ -78,9 +82,13 @@ add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(render)     # frames, PNG / GIF / mp4 of events and tracks
 add_subdirectory(apps)
+add_subdirectory(api)        # libpltrack: the public C++ API (include/pltrack/)
 if(PLTRACK_PYTHON)
   add_subdirectory(python)     # the pltrack Python module, build/python/
 endif()
+
+include(cmake/Install.cmake)  # cmake --install
+include(cmake/Package.cmake)  # cpack: Debian packages
 
 if(PLTRACK_BUILD_TESTS)
   enable_testing()

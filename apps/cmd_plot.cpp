@@ -18,14 +18,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// $PLTRACK_TOOLS_DIR/plot.py, else tools/plot.py of the source tree the
-// binary was built in (build/pltrack -> tools/plot.py).
+// Where plot.py is: $PLTRACK_TOOLS_DIR, else beside the binary as the
+// install and the build lay it out (P/bin/pltrack -> P/share/pltrack/plot.py;
+// BUILD/pltrack -> BUILD/share/pltrack/plot.py, copied there at configure
+// time), else tools/plot.py of a source tree above the binary.
 fs::path find_script() {
   if (const char* dir = std::getenv("PLTRACK_TOOLS_DIR"); dir && *dir) return fs::path(dir) / "plot.py";
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (fs::path d = exe.parent_path(); !ec && !d.empty() && d != d.root_path(); d = d.parent_path()) {
-    if (fs::exists(d / "tools" / "plot.py")) return d / "tools" / "plot.py";
+  if (ec) return {};
+  const fs::path bin = exe.parent_path();
+  for (const fs::path& p : {bin.parent_path() / "share" / "pltrack" / "plot.py", bin / "share" / "pltrack" / "plot.py"}) {
+    if (fs::exists(p, ec)) return p;
+  }
+  for (fs::path d = bin; !d.empty() && d != d.root_path(); d = d.parent_path()) {
+    if (fs::exists(d / "tools" / "plot.py", ec)) return d / "tools" / "plot.py";
   }
   return {};
 }
@@ -55,7 +62,7 @@ int cmd_plot(Args& args) {
   if (kind != "tracks" && kind != "evaluate" && kind != "bench") throw UsageError("--kind must be tracks, evaluate or bench");
   const fs::path script = find_script();
   if (script.empty() || !fs::exists(script)) {
-    std::fprintf(stderr, "pltrack plot: tools/plot.py not found (set PLTRACK_TOOLS_DIR to the folder holding it)\n");
+    std::fprintf(stderr, "pltrack plot: plot.py not found (share/pltrack/ beside bin/, or set PLTRACK_TOOLS_DIR to the folder holding it)\n");
     return 1;
   }
   std::vector<std::string> argv_s = {"/usr/bin/python3", script.string(), kind, input, "--out", out};

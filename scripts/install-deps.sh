@@ -14,6 +14,8 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev
   libpng-dev libgif-dev ffmpeg          # pltrack render: PNG, GIF, mp4
   python3-matplotlib                    # tools/plot.py (for /usr/bin/python3)
+  python3-pip python3-venv python3-setuptools  # pip install . of the Python module
+  dpkg-dev                              # cpack's Debian packages (dpkg-shlibdeps)
 )
 
 missing=()

@@ -8,7 +8,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 dir="${PLTRACK_AARCH64_BUILD_DIR:-$root/build-aarch64}"
-bin="$dir/pltrack"
+bin="${PLTRACK_AARCH64_BIN:-$dir/pltrack}"  # PLTRACK_AARCH64_BIN: another aarch64 pltrack (the packaged one)
 if [ ! -x "$bin" ]; then
   echo "run-aarch64: no aarch64 pltrack at $bin; run scripts/build-aarch64.sh first" >&2
   exit 2

@@ -82,4 +82,20 @@ if [ "$failed" != 0 ]; then
   echo "test-aarch64: FAIL: the x86-64 and aarch64 builds wrote different bytes" >&2
   exit 1
 fi
+
+echo "test-aarch64: the arm64 Debian package (for Jetson boards on Ubuntu)"
+(cd "$a64" && quiet "$tmp/cpack.log" cpack -B "$tmp/pkg")
+deb=$(ls "$tmp"/pkg/pltrack_*_arm64.deb 2>/dev/null | head -1)
+[ -n "$deb" ] || { echo "test-aarch64: FAIL: no pltrack_<version>_arm64.deb" >&2; exit 1; }
+[ "$(dpkg-deb -f "$deb" Architecture)" = arm64 ] || { echo "test-aarch64: FAIL: $deb is not arm64" >&2; exit 1; }
+echo "  $(basename "$deb"): Depends: $(dpkg-deb -f "$deb" Depends)"
+dpkg-deb -x "$deb" "$tmp/root"
+first=$(echo "$scenarios" | head -1)
+PLTRACK_AARCH64_BIN="$tmp/root/usr/bin/pltrack" \
+  quiet "$tmp/deb-run.log" arm track "$tmp/$first-x86/events.bin" --backend reference --tracks "$tmp/deb.csv"
+same "tracks of the packaged arm64 pltrack" "$tmp/$first-x86/tracks.csv" "$tmp/deb.csv"
+if [ "$failed" != 0 ]; then
+  echo "test-aarch64: FAIL: the packaged arm64 pltrack tracks differently" >&2
+  exit 1
+fi
 echo "test-aarch64: passed in $(( $(date +%s) - start )) s"
