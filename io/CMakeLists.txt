@@ -16,6 +16,7 @@ add_library(pltrack_io
   aedat4_format.cpp
   rosbag_format.cpp
   rosbag_records.cpp
+  ros_event_messages.cpp
   open.cpp
   convert.cpp
   replay.cpp

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "io/decompress.hpp"
-#include "io/evt3_decoder.hpp"
 #include "io/file_reader.hpp"
+#include "io/ros_event_messages.hpp"
 #include "io/rosbag_records.hpp"
 
 namespace pltrack::io {
@@ -35,7 +35,7 @@ class RosbagReader final : public FileReader {
   RosbagReader(const std::string& path, const ReaderOptions& options)
       : FileReader(path, options, Format::Rosbag, SensorSize{}),
         options_(options),
-        evt3_(validator_, [this](std::uint64_t off) { return where(off); }) {
+        messages_(validator_, [this](std::uint64_t off) { return where(off); }, options.sensor) {
     char magic[kRosbagMagicBytes];
     if (!file_.read_exact(magic, sizeof magic) || std::memcmp(magic, kRosbagMagic, kRosbagMagicBytes) != 0) {
       validator_.fail(byte_at(0), "not a ROS bag 2.0 file (\"#ROSBAG V2.0\" expected)");
@@ -78,21 +78,14 @@ class RosbagReader final : public FileReader {
   bool next_batch(EventBatch& out, std::size_t max_events) override {
     out.clear();
     while (out.size() < max_events) {
-      if (evt3_.pending()) {
-        evt3_.drain(out, max_events);
+      if (messages_.pending()) {
+        messages_.drain(out, max_events);
         continue;
       }
       // With events in hand, a live input whose next record is not there yet ends the batch.
-      if (ev_pos_ == ev_end_ && !out.empty() && chunk_pos_ >= chunk_len_ && !file_.ready()) break;
-      if (ev_pos_ == ev_end_ && !next_message()) break;
-      if (kind_ == Kind::EventArray) {
-        emit_array(out, max_events);
-      } else {
-        while (out.size() < max_events && ev_pos_ < ev_end_ && !evt3_.pending()) {
-          evt3_.word(static_cast<std::uint16_t>(le(buf_ + ev_pos_, 2)), ev_pos_, out, max_events);
-          ev_pos_ += 2;
-        }
-      }
+      if (messages_.done() && !out.empty() && chunk_pos_ >= chunk_len_ && !file_.ready()) break;
+      if (messages_.done() && !next_message()) break;
+      messages_.drain(out, max_events);
     }
     return !out.empty();
   }
@@ -211,7 +204,6 @@ class RosbagReader final : public FileReader {
 
   // Finds the next message of the selected topic and starts it; false at the end.
   bool next_message() {
-    ev_pos_ = ev_end_ = 0;
     for (;;) {
       if (chunk_pos_ < chunk_len_) {
         if (chunk_record()) return true;
@@ -356,80 +348,8 @@ class RosbagReader final : public FileReader {
     Connection& c = it->second;
     ++c.info.messages;
     if (!c.info.selected) return false;
-    std::size_t pos = off;
-    const std::size_t end = off + n;
-    auto need = [&](std::uint64_t bytes, const char* what) {
-      if (bytes > end - pos) fail_at(pos, std::string(c.info.type) + " message cut off in its " + what);
-    };
-    auto u = [&](int bytes, const char* what) {
-      need(static_cast<std::uint64_t>(bytes), what);
-      const std::uint64_t v = le(buf_ + pos, bytes);
-      pos += static_cast<std::size_t>(bytes);
-      return v;
-    };
-    u(4, "header");  // seq
-    u(8, "header");  // stamp
-    const std::uint64_t frame_id = u(4, "header");
-    need(frame_id, "header frame_id");
-    pos += static_cast<std::size_t>(frame_id);
-    const std::uint64_t height = u(4, "height");
-    const std::uint64_t width = u(4, "width");
-    if (!sensor_known_) set_sensor(width, height, off);
-    if (c.kind == Kind::EventArray) {
-      const std::uint64_t count = u(4, "event count");
-      if (count * kEventBytes != end - pos) {
-        fail_at(off, "EventArray message of " + std::to_string(n) + " bytes does not hold its " + std::to_string(count) +
-                         " events of 13 bytes");
-      }
-    } else {
-      u(8, "seq");
-      u(8, "time_base");
-      const std::uint64_t enc_len = u(4, "encoding");
-      need(enc_len, "encoding");
-      const std::string_view encoding(reinterpret_cast<const char*>(buf_ + pos), static_cast<std::size_t>(enc_len));
-      pos += static_cast<std::size_t>(enc_len);
-      if (encoding != "evt3") {
-        fail_at(off, "EventPacket encoding \"" + std::string(encoding.substr(0, 20)) + "\" (only evt3 is supported)");
-      }
-      if (u(1, "is_bigendian") != 0) fail_at(off, "big-endian EventPacket (little-endian EVT 3.0 expected)");
-      const std::uint64_t len = u(4, "events");
-      if (len != end - pos || len % 2 != 0) {
-        fail_at(off, "EventPacket events of " + std::to_string(len) + " bytes (" + std::to_string(end - pos) +
-                         " left in the message; EVT 3.0 words are 2 bytes)");
-      }
-    }
-    kind_ = c.kind;
-    ev_pos_ = pos;
-    ev_end_ = end;
+    messages_.start(c.kind, c.info.type, selected_, buf_, off, n);
     return true;
-  }
-
-  void set_sensor(std::uint64_t width, std::uint64_t height, std::size_t off) {
-    sensor_known_ = true;
-    if (options_.sensor) {
-      validator_.set_sensor(*options_.sensor);
-    } else if (width >= 1 && height >= 1 && width <= 32767 && height <= 32767) {
-      validator_.set_sensor(SensorSize{static_cast<int>(width), static_cast<int>(height)});
-    } else {
-      fail_at(off, "first message of " + selected_ + " gives sensor size " + std::to_string(width) + "x" +
-                       std::to_string(height) + ": pass --sensor WxH");
-    }
-  }
-
-  void emit_array(EventBatch& out, std::size_t max_events) {
-    while (out.size() < max_events && ev_pos_ < ev_end_) {
-      const std::uint8_t* e = buf_ + ev_pos_;
-      const std::size_t at = ev_pos_;
-      ev_pos_ += kEventBytes;
-      const std::int64_t x = static_cast<std::int64_t>(le(e, 2));
-      const std::int64_t y = static_cast<std::int64_t>(le(e + 2, 2));
-      const std::uint64_t nsecs = le(e + 8, 4);
-      const Micros t = static_cast<Micros>(le(e + 4, 4) * 1000000 + (nsecs + 500) / 1000);
-      if (e[12] > 1) fail_at(at + 12, "polarity " + std::to_string(e[12]) + " (bool 0 or 1 expected)");
-      if (validator_.accept(t, x, y, [&] { return where(at); })) {
-        out.push_back(Event{t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), e[12]});
-      }
-    }
   }
 
   ReaderOptions options_;
@@ -449,11 +369,7 @@ class RosbagReader final : public FileReader {
   std::map<std::uint32_t, Connection> conns_;
   bool defer_selection_ = false;
   std::string selected_;
-  bool sensor_known_ = false;
-  Kind kind_ = Kind::None;
-  std::size_t ev_pos_ = 0;
-  std::size_t ev_end_ = 0;
-  Evt3Decoder evt3_;
+  RosEventMessages messages_;  // the selected topic's messages, decoded
 };
 
 }  // namespace
