@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/reader.hpp"
+#include "io/ros_event_messages.hpp"
 #include "io/validator.hpp"
 #include "pipeline/backends.hpp"
 #include "pipeline/params_json.hpp"
@@ -87,7 +89,11 @@ class Forward final : public TrackerObserver {
   void on_track(const pltrack::TrackRow& row) override {
     if (callback) callback(public_row(row));
   }
+  void on_check_done(Micros t) override {
+    if (tick) tick(t);
+  }
   RowCallback callback;
+  std::function<void(std::int64_t)> tick;
 
  private:
   bool labels_;
@@ -170,6 +176,8 @@ Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
 void Tracker::on_track(RowCallback callback) { impl_->forward.callback = std::move(callback); }
 
+void Tracker::on_tick(std::function<void(std::int64_t t_us)> callback) { impl_->forward.tick = std::move(callback); }
+
 void Tracker::push(const Event* events, std::size_t n) {
   translating([&] { impl_->push(n, [&](std::size_t i) { return events[i]; }); });
 }
@@ -188,6 +196,88 @@ Summary Tracker::finish() {
 }
 
 const std::vector<Label>& Tracker::labels() const { return impl_->labels; }
+
+std::vector<std::string> parameter_names() {
+  std::vector<std::string> out;
+  for (const ParamInfo& p : list_params(Params{})) out.push_back(p.name);
+  return out;
+}
+
+struct Recording::Impl {
+  std::unique_ptr<io::EventReader> reader;
+  EventBatch batch;
+};
+
+Recording::Recording(const std::string& path, const std::string& topic) {
+  translating([&] {
+    io::ReaderOptions o;
+    o.topic = topic;
+    impl_ = std::make_unique<Impl>();
+    impl_->reader = io::open_events(path, o);
+  });
+}
+Recording::~Recording() = default;
+Recording::Recording(Recording&&) noexcept = default;
+Recording& Recording::operator=(Recording&&) noexcept = default;
+
+bool Recording::next(std::vector<Event>& out, std::size_t max_events) {
+  return translating([&] {
+    out.clear();
+    if (max_events == 0) throw Error("next: max_events must be >= 1");
+    EventBatch& b = impl_->batch;
+    const bool more = impl_->reader->next_batch(b, max_events);
+    for (std::size_t i = 0; i < b.size(); ++i) out.push_back({b.t[i], b.x[i], b.y[i], b.p[i]});
+    return more;
+  });
+}
+
+Sensor Recording::sensor() const { return {impl_->reader->sensor().width, impl_->reader->sensor().height}; }
+
+std::string Recording::format() const { return std::string(io::format_name(impl_->reader->format())); }
+
+struct RosEventDecoder::Impl {
+  Impl(const std::string& t, const std::string& n)
+      : type(t),
+        name(n),
+        kind(io::rosbag::kind_of(t)),
+        validator(n, SensorSize{}, false),
+        messages(validator, [this](std::uint64_t off) { return where(off); }, std::nullopt) {
+    if (kind == io::rosbag::Kind::None) throw Error(name + ": message type " + type + " holds no events pltrack reads");
+  }
+  std::string where(std::uint64_t off) const { return "message " + std::to_string(index) + ", byte " + std::to_string(off); }
+  std::string type, name;
+  io::rosbag::Kind kind;
+  io::EventValidator validator;
+  io::RosEventMessages messages;
+  std::uint64_t index = 0;
+  EventBatch batch;
+};
+
+RosEventDecoder::RosEventDecoder(const std::string& type, const std::string& name) {
+  translating([&] { impl_ = std::make_unique<Impl>(type, name); });
+}
+RosEventDecoder::~RosEventDecoder() = default;
+RosEventDecoder::RosEventDecoder(RosEventDecoder&&) noexcept = default;
+RosEventDecoder& RosEventDecoder::operator=(RosEventDecoder&&) noexcept = default;
+
+bool RosEventDecoder::supports(const std::string& type) { return io::rosbag::kind_of(type) != io::rosbag::Kind::None; }
+
+void RosEventDecoder::decode(const std::uint8_t* data, std::size_t n, std::vector<Event>& out) {
+  translating([&] {
+    Impl& d = *impl_;
+    d.messages.start(d.kind, d.type, d.name, data, 0, n);
+    do {
+      d.batch.clear();
+      d.messages.drain(d.batch, std::size_t{1} << 16);
+      for (std::size_t i = 0; i < d.batch.size(); ++i) out.push_back({d.batch.t[i], d.batch.x[i], d.batch.y[i], d.batch.p[i]});
+    } while (!d.batch.empty() && !d.messages.done());
+    ++d.index;
+  });
+}
+
+bool RosEventDecoder::has_sensor() const { return impl_->messages.sensor_known(); }
+
+Sensor RosEventDecoder::sensor() const { return {impl_->validator.sensor().width, impl_->validator.sensor().height}; }
 
 Summary track_file(const std::string& path, const Options& options, const RowCallback& on_row, std::vector<Label>* labels) {
   return translating([&] {

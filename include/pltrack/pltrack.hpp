@@ -109,6 +109,9 @@ class PLTRACK_API Tracker {
 
   // Called with every track row, in order, as its check tick is decided.
   void on_track(RowCallback callback);
+  // Called after each check tick's rows (also for a tick without any): a
+  // node publishes one message per tick from here.
+  void on_tick(std::function<void(std::int64_t t_us)> callback);
   // Events in time order, also across calls. A bad event (outside the
   // sensor, back in time, polarity not 0 or 1) throws Error naming its
   // index in the stream, and nothing of that call is tracked: the tracker
@@ -121,6 +124,55 @@ class PLTRACK_API Tracker {
   Summary finish();
   // One label per event pushed (Options::labels), in order.
   const std::vector<Label>& labels() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The names of every tracker parameter (`pltrack params`), for
+// Options::params: a ROS node reads each from its parameter server.
+PLTRACK_API std::vector<std::string> parameter_names();
+
+// The events of a recording of any format pltrack reads, in batches.
+class PLTRACK_API Recording {
+ public:
+  // `topic`: a ROS bag's event topic (empty: the first). Throws Error.
+  explicit Recording(const std::string& path, const std::string& topic = "");
+  ~Recording();
+  Recording(Recording&&) noexcept;
+  Recording& operator=(Recording&&) noexcept;
+  // Replaces `out` with the next events, at most max_events; false at the end.
+  bool next(std::vector<Event>& out, std::size_t max_events = 65536);
+  Sensor sensor() const;
+  std::string format() const;  // "text", "evt3", "rosbag", ...
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Events of serialized ROS 1 event messages (the wire format), decoded as
+// `pltrack track rec.bag` decodes a bag's messages of these types, so that
+// a ROS node's tracks equal the CLI's on the bag: dvs_msgs/EventArray,
+// prophesee_event_msgs/EventArray, event_camera_msgs/EventPacket (evt3;
+// its payloads continue one word stream from message to message).
+class PLTRACK_API RosEventDecoder {
+ public:
+  // `name` (the topic) names the stream in errors. Throws Error for a type
+  // other than those three (supports()).
+  RosEventDecoder(const std::string& type, const std::string& name);
+  ~RosEventDecoder();
+  RosEventDecoder(RosEventDecoder&&) noexcept;
+  RosEventDecoder& operator=(RosEventDecoder&&) noexcept;
+  static bool supports(const std::string& type);
+  // Appends the events of the next message. Throws Error naming the message
+  // (its index in the stream) and the byte for a malformed message or a bad
+  // event (outside the sensor, back in time).
+  void decode(const std::uint8_t* data, std::size_t n, std::vector<Event>& out);
+  // The sensor size, from the first message.
+  bool has_sensor() const;
+  Sensor sensor() const;
 
  private:
   struct Impl;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -158,6 +159,98 @@ TEST(Api, BadOptionsAndFilesAreErrors) {
   t.finish();
   EXPECT_THROW(t.push(std::vector<Event>{{1, 1, 1, 1}}), Error) << "after finish";
   EXPECT_FALSE(version().empty());
+}
+
+}  // namespace
+
+// ROS event messages decoded through the API, then tracked: the rows of the
+// bag that holds those messages, as `pltrack track` reads it.
+#include "tests/io/bag_writer.hpp"
+
+namespace {
+
+TEST(Api, RosMessagesDecodeAsTheBagReaderDoes) {
+  pltrack::test::TempDir d;
+  const std::vector<Event> ev = events_of(flight(d), d);
+  const std::vector<std::string> types = {"dvs_msgs/EventArray", "prophesee_event_msgs/EventArray"};
+  for (const std::string& type : types) {
+    SCOPED_TRACE(type);
+    pltrack::test::BagWriter w("lz4", 64 * 1024);
+    w.connection(0, "/cam/events", type);
+    std::vector<std::string> msgs;
+    for (std::size_t i = 0; i < ev.size(); i += 777) {
+      std::vector<pltrack::Event> part;
+      for (std::size_t k = i; k < std::min(ev.size(), i + 777); ++k) part.push_back({ev[k].t, ev[k].x, ev[k].y, ev[k].p});
+      msgs.push_back(pltrack::test::event_array_msg(346, 260, part));
+      w.message(0, 0, msgs.back());
+    }
+    const std::string bag = d.file("a.bag");
+    pltrack::test::write_file(bag, w.finish());
+    std::string from_bag = track_csv_header();
+    track_file(bag, Options{}, [&](const TrackRow& r) { from_bag += track_csv(r); });
+
+    ASSERT_TRUE(RosEventDecoder::supports(type));
+    RosEventDecoder dec(type, "/cam/events");
+    std::vector<Event> decoded;
+    Tracker t({346, 260});
+    std::string live = track_csv_header();
+    t.on_track([&](const TrackRow& r) { live += track_csv(r); });
+    for (const std::string& m : msgs) {
+      decoded.clear();
+      dec.decode(reinterpret_cast<const std::uint8_t*>(m.data()), m.size(), decoded);
+      t.push(decoded);
+    }
+    t.finish();
+    EXPECT_TRUE(dec.has_sensor());
+    EXPECT_EQ(dec.sensor().width, 346);
+    EXPECT_EQ(live, from_bag);
+    EXPECT_GT(live.size(), 1000u);
+  }
+  EXPECT_FALSE(RosEventDecoder::supports("sensor_msgs/Imu"));
+  EXPECT_THROW(RosEventDecoder("sensor_msgs/Imu", "/imu"), Error);
+  RosEventDecoder dec("dvs_msgs/EventArray", "/cam/events");
+  std::vector<Event> out;
+  const std::string cut = pltrack::test::event_array_msg(346, 260, {{1, 1, 1, 1}, {2, 2, 2, 0}}).substr(0, 30);
+  try {
+    dec.decode(reinterpret_cast<const std::uint8_t*>(cut.data()), cut.size(), out);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/cam/events: message 0, byte "), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Api, RecordingTicksAndParameterNames) {
+  pltrack::test::TempDir d;
+  const std::string f = flight(d);
+  Recording rec(f);
+  EXPECT_EQ(rec.format(), "binary");
+  EXPECT_EQ(rec.sensor().width, 346);
+  std::vector<Event> batch, all;
+  while (rec.next(batch, 10000)) all.insert(all.end(), batch.begin(), batch.end());
+  Tracker t(rec.sensor());
+  std::vector<std::int64_t> ticks;
+  std::size_t rows = 0;
+  t.on_track([&](const TrackRow& r) {
+    ++rows;
+    EXPECT_TRUE(ticks.empty() || r.t_us > ticks.back()) << "a tick's rows come before the tick is closed";
+  });
+  t.on_tick([&](std::int64_t us) { ticks.push_back(us); });
+  t.push(all);
+  const Summary s = t.finish();
+  EXPECT_EQ(s.events, all.size());
+  EXPECT_EQ(rows, s.track_rows);
+  const auto at = s.json.find("\"check_ticks\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(ticks.size(), std::stoull(s.json.substr(at + 15))) << "one call per check tick, with rows or without";
+  for (std::size_t i = 1; i < ticks.size(); ++i) EXPECT_EQ(ticks[i] - ticks[i - 1], 20000);
+  const std::vector<std::string> names = parameter_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "line_add_distance_px"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "id_handover"), names.end());
+  EXPECT_THROW(Recording("/nonexistent.bin"), Error);
 }
 
 }  // namespace
