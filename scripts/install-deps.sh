@@ -16,6 +16,10 @@ PACKAGES=(
   python3-matplotlib                    # tools/plot.py (for /usr/bin/python3)
   python3-pip python3-venv python3-setuptools  # pip install . of the Python module
   dpkg-dev                              # cpack's Debian packages (dpkg-shlibdeps)
+  # ROS 1 (ros/, scripts/ros-check.sh): roscpp, catkin, message generation,
+  # rosbag, roscore, rostopic, the message packages the node uses
+  ros-core-dev ros-message-generation libtopic-tools-dev libvisualization-msgs-dev librosbag-dev
+  python3-rosbag python3-rostopic python3-roslaunch
 )
 
 missing=()

@@ -26,6 +26,6 @@ function(pltrack_add_test name)
 endfunction()
 
 # One folder per module; each module's tests live in its folder.
-foreach(module tracker io sim opencl tbb regression render apps python api install)
+foreach(module tracker io sim opencl tbb regression render apps python api install ros)
   add_subdirectory(${module})
 endforeach()

@@ -1,0 +1,4 @@
+uint16 x
+uint16 y
+time ts
+bool polarity

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# The ROS node end to end, with a real roscore: tracks BAG through
+# pltrack_node and writes the published LineArray rows as a tracks CSV.
+#   scripts/ros-check.sh BAG OUT.csv [--topic T]
+#   1. builds pltrack (build/, scripts/build.sh), installs it into
+#      build/ros-prefix, and the catkin workspace of ros/ against it
+#      (build/ros-ws: pltrack_msgs, pltrack_ros, and the three event message
+#      packages the test bags are written with);
+#   2. starts roscore on a free loopback port, pltrack_node on the bag's
+#      event topic (--topic, default: the first event topic, as `pltrack
+#      track` picks it) and pltrack_lines_to_csv writing OUT.csv;
+#   3. plays BAG with `rosbag play`, waits until the node has processed
+#      every event of the topic and the recorder has written what the node
+#      published, then stops everything.
+# OUT.csv must equal `pltrack track BAG --tracks -` byte for byte
+# (tests/ros, CI). PLTRACK_ROS_MAKE_BAG=IN,TYPE,TOPIC instead makes BAG
+# from the recording IN first (pltrack_make_bag), for tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+[ $# -ge 2 ] || { echo "usage: scripts/ros-check.sh BAG OUT.csv [--topic T]" >&2; exit 2; }
+bag=$(realpath -m "$1") out=$(realpath -m "$2") topic=""
+shift 2
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --topic) topic="$2"; shift 2 ;;
+    *) echo "usage: scripts/ros-check.sh BAG OUT.csv [--topic T]" >&2; exit 2 ;;
+  esac
+done
+# Debian's ROS belongs to /usr/bin/python3 (the python3 first on PATH may be another).
+export PATH=/usr/bin:$PATH
+
+[ -x build/pltrack ] || scripts/build.sh >/dev/null
+prefix=$root/build/ros-prefix ws=$root/build/ros-ws
+cmake --install build --prefix "$prefix" >/dev/null
+mkdir -p "$ws/src"
+for p in ros/pltrack_msgs ros/pltrack_ros ros/event_msgs/dvs_msgs ros/event_msgs/prophesee_event_msgs ros/event_msgs/event_camera_msgs; do
+  ln -sfn "$root/$p" "$ws/src/$(basename "$p")"
+done
+ln -sfn /usr/share/catkin/cmake/toplevel.cmake "$ws/src/CMakeLists.txt"
+(cd "$ws" && catkin_make -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$ws/build.log" 2>&1) ||
+  { tail -40 "$ws/build.log" >&2; echo "ros-check: the catkin workspace did not build" >&2; exit 1; }
+# shellcheck disable=SC1091
+set +u; source "$ws/devel/setup.bash"; set -u
+bin=$ws/devel/lib/pltrack_ros
+
+if [ -n "${PLTRACK_ROS_MAKE_BAG:-}" ]; then
+  IFS=, read -r make_in make_type make_topic <<<"$PLTRACK_ROS_MAKE_BAG"
+  "$bin/pltrack_make_bag" "$make_in" "$bag" "$make_type" "$make_topic"
+fi
+
+info=$(build/pltrack info "$bag" ${topic:+--topic "$topic"})
+[ -n "$topic" ] || topic=$(sed -n 's/.*"topic": "\([^"]*\)", "topics".*/\1/p' <<<"$info")
+events=$(sed -E 's/.*"events": ([0-9]+).*/\1/' <<<"$info" | head -1)
+[ -n "$topic" ] && [ -n "$events" ] || { echo "ros-check: no event topic in $bag: $info" >&2; exit 1; }
+
+tmp=$(mktemp -d)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1 ROS_HOME=$tmp/ros ROS_LOG_DIR=$tmp/log
+roscore -p "$port" >"$tmp/roscore.log" 2>&1 &
+pids+=($!)
+wait_for() {  # wait_for SECONDS WHAT COMMAND...: until the command succeeds
+  local until=$(( $(date +%s) + $1 )) what=$2
+  shift 2
+  until "$@" >/dev/null 2>&1; do
+    if [ "$(date +%s)" -ge "$until" ]; then echo "ros-check: timed out waiting for $what" >&2; return 1; fi
+    sleep 0.2
+  done
+}
+wait_for 60 roscore rosparam get /rosdistro || { cat "$tmp/roscore.log" >&2; exit 1; }
+"$bin/pltrack_lines_to_csv" _out:="$out" >"$tmp/csv.log" 2>&1 &
+pids+=($!)
+"$bin/pltrack_node" _topic:="$topic" >"$tmp/node.log" 2>&1 &
+node=$!
+pids+=("$node")
+subscribed() { rostopic info "$topic" 2>/dev/null | grep -q pltrack_node && rostopic info /pltrack_node/lines 2>/dev/null | grep -q pltrack_lines_to_csv; }
+wait_for 60 "the node and the recorder" subscribed || { cat "$tmp/node.log" >&2; exit 1; }
+start=$(date +%s.%N)
+rosbag play --quiet --queue=1000000 --topics "$topic" --bags="$bag" >"$tmp/play.log" 2>&1 ||
+  { cat "$tmp/play.log" >&2; echo "ros-check: rosbag play failed" >&2; exit 1; }
+done_events() { [ "$(timeout 10 rostopic echo -n 1 /pltrack_node/events 2>/dev/null | sed -n 's/^data: //p')" = "$events" ]; }
+wait_for 600 "the node to process $events events" done_events || { cat "$tmp/node.log" >&2; exit 1; }
+# Every LineArray the node published has reached the recorder once its count
+# stops moving (the node publishes them before it counts the events).
+last=-1
+for _ in $(seq 50); do
+  n=$(timeout 10 rostopic echo -n 1 /pltrack_lines_to_csv/rows 2>/dev/null | sed -n 's/^data: //p' || true)
+  [ "$n" = "$last" ] && break
+  last=$n
+  sleep 0.3
+done
+kill -0 "$node" 2>/dev/null || { cat "$tmp/node.log" >&2; echo "ros-check: pltrack_node died" >&2; exit 1; }
+echo "ros-check: $topic of $(basename "$bag"): $events events, $(( $(wc -l <"$out") - 1 )) rows in $(basename "$out")" \
+  "($(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN {printf "%.1f", e - s}') s)"
