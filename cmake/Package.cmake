@@ -7,7 +7,7 @@
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME pltrack)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_CONTACT "pltrack developers <pltrack@localhost>")
+set(CPACK_PACKAGE_CONTACT "pltrack developers <pltrack@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Line (power line) tracking in event-camera streams")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # pltrack_<version>_<arch>.deb
