@@ -9,6 +9,7 @@
 #include <random>
 #include <thread>
 
+#include "pipeline/backends.hpp"
 #include "tests/io/bag_writer.hpp"
 #include "tests/io/io_test_util.hpp"
 #include "tests/support/test_data.hpp"
@@ -246,9 +247,12 @@ TEST(Stdin, AnyArrivalPatternGivesTheFilesBytes) {
   };
   std::uint32_t seed = 1;
   std::size_t rows = 0;
+  const std::vector<std::string> built = BackendFactory::available();
   for (const Case& c : cases) {
-    SCOPED_TRACE(c.file + " " + c.backend);
-    const std::string opts = " --quiet --backend " + c.backend + " " + c.options;
+    // A backend this build lacks (the aarch64 build has no opencl): the reference instead.
+    const std::string backend = std::find(built.begin(), built.end(), c.backend) != built.end() ? c.backend : "reference";
+    SCOPED_TRACE(c.file + " " + backend);
+    const std::string opts = " --quiet --backend " + backend + " " + c.options;
     const ShellRun file = sh(d, "\"$P\" track " + q(c.file) + " --tracks " + q(d.file("t1.csv")) + " --labels " +
                                     q(d.file("l1.csv")) + opts);
     ASSERT_EQ(file.rc, 0) << file.err;
