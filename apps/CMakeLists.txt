@@ -4,6 +4,7 @@ add_executable(pltrack
   cmd_track.cpp
   cmd_convert.cpp
   cmd_replay.cpp
+  cmd_batch.cpp
   cmd_simulate.cpp
   cmd_evaluate.cpp
   cmd_devices.cpp

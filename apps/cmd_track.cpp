@@ -36,12 +36,13 @@ Params take_params(Args& args) {
   return p;
 }
 
-int cmd_track(Args& args) {
+TrackOptions take_track_options(Args& args, bool resolve_auto) {
   TrackOptions o;
   o.reader = take_reader_options(args);
   o.params = take_params(args);
   // auto (the default): the fastest backend this machine has; the outputs are the same.
-  o.backend = BackendFactory::resolve(args.value("--backend").value_or("auto"));
+  o.backend = args.value("--backend").value_or("auto");
+  if (resolve_auto) o.backend = BackendFactory::resolve(o.backend);
   if (auto b = args.value("--batch")) {
     try {
       const long long n = std::stoll(*b);
@@ -58,11 +59,11 @@ int cmd_track(Args& args) {
       throw UsageError("bad --threads \"" + *t + "\"");
     }
     if (o.backend_options.threads < 1) throw UsageError("--threads must be >= 1");
-    if (o.backend != "tbb") throw UsageError("--threads applies to --backend tbb only");
+    if (BackendFactory::resolve(o.backend) != "tbb") throw UsageError("--threads applies to --backend tbb only");
   }
   if (auto d = args.value("--tbb-design")) {
     if (*d != "coarse" && *d != "medium" && *d != "fine") throw UsageError("--tbb-design must be coarse, medium or fine");
-    if (o.backend != "tbb") throw UsageError("--tbb-design applies to --backend tbb only");
+    if (BackendFactory::resolve(o.backend) != "tbb") throw UsageError("--tbb-design applies to --backend tbb only");
     o.backend_options.tbb_design = *d;
   }
   if (auto d = args.value("--device")) {
@@ -81,7 +82,7 @@ int cmd_track(Args& args) {
       throw UsageError("bad --opencl-match-min \"" + *m + "\"");
     }
     if (o.backend_options.opencl_match_min < 0) throw UsageError("--opencl-match-min must be >= 0");
-    if (o.backend != "opencl") throw UsageError("--opencl-match-min applies to --backend opencl only");
+    if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-match-min applies to --backend opencl only");
   }
   if (auto m = args.value("--opencl-filter-piece")) {
     long long n = 0;
@@ -91,7 +92,7 @@ int cmd_track(Args& args) {
       throw UsageError("bad --opencl-filter-piece \"" + *m + "\"");
     }
     if (n < 1) throw UsageError("--opencl-filter-piece must be >= 1");
-    if (o.backend != "opencl") throw UsageError("--opencl-filter-piece applies to --backend opencl only");
+    if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-filter-piece applies to --backend opencl only");
     o.backend_options.opencl_filter_piece = static_cast<std::size_t>(n);
   }
   if (auto m = args.value("--opencl-compute-units")) {
@@ -101,12 +102,17 @@ int cmd_track(Args& args) {
       throw UsageError("bad --opencl-compute-units \"" + *m + "\"");
     }
     if (o.backend_options.opencl_compute_units < 1) throw UsageError("--opencl-compute-units must be >= 1");
-    if (o.backend != "opencl") throw UsageError("--opencl-compute-units applies to --backend opencl only");
+    if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-compute-units applies to --backend opencl only");
   }
+  o.relative_time = args.flag("--relative-time");
+  return o;
+}
+
+int cmd_track(Args& args) {
+  TrackOptions o = take_track_options(args, true);
   o.tracks_path = args.value("--tracks").value_or("");
   o.labels_path = args.value("--labels").value_or("");
   o.summary_path = args.value("--summary").value_or("");
-  o.relative_time = args.flag("--relative-time");
   o.max_lag_ms = take_number(args, "--max-lag-ms").value_or(0);
   o.stream_speed = take_number(args, "--stream-speed").value_or(1);
   if (!(o.max_lag_ms >= 0)) throw UsageError("--max-lag-ms must be >= 0");

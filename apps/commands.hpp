@@ -3,6 +3,7 @@
 #pragma once
 
 #include "apps/args.hpp"
+#include "pipeline/track_run.hpp"
 
 namespace pltrack::cli {
 
@@ -16,6 +17,13 @@ int cmd_devices(Args& args);
 int cmd_render(Args& args);
 int cmd_plot(Args& args);
 int cmd_replay(Args& args);
+int cmd_batch(Args& args);
+
+// The tracking options `track` and `batch` share (reader, parameters,
+// backend and its options, --relative-time); not the input, outputs or
+// live-input options. `resolve_auto`: "auto" becomes the backend it names
+// here (batch decides per run).
+TrackOptions take_track_options(Args& args, bool resolve_auto);
 
 struct Command {
   const char* name;

@@ -82,6 +82,15 @@ constexpr Entry kOptions[] = {
     {"convert",
      PLTRACK_READER_OPTIONS
      "  --quiet              no progress line and no report on stderr\n"},
+    {"batch",
+     "  --out DIR            the outputs: DIR/<name>.tracks.csv, .summary.json (and .labels.csv), DIR/summary.csv\n"
+     "                       (required; <name>: the file name, or the path inside a folder given as INPUT)\n"
+     "  --jobs N             recordings at once (default: every hardware thread)\n"
+     "  --labels             also write DIR/<name>.labels.csv\n"
+     "  --force              track again recordings whose outputs are complete (default: kept)\n"
+     "  --quiet              no progress line and no report on stderr\n"
+     "  and every option of `pltrack track` but the input, the outputs and the live-input ones\n"
+     "  (--backend default: reference per recording when the recordings fill the cores, else auto)\n"},
     {"replay",
      PLTRACK_READER_OPTIONS
      "  --speed X            stream seconds per wall second (default: 1, the recording's own pace)\n"

@@ -34,6 +34,10 @@ const Command kCommands[] = {
      "convert any readable event file (text, binary, EVT 2.0/3.0, AEDAT 4.0, HDF5, ROS bag) to text, pltrack binary "
      "or HDF5",
      cmd_convert},
+    {"batch", "pltrack batch INPUT... --out DIR [--jobs N] [--labels] [--force] [--quiet] [track options]",
+     "track many recordings (files, folders searched recursively, @list.txt) into DIR/<name>.tracks.csv and "
+     ".summary.json, with DIR/summary.csv; whole recordings in parallel; a second run keeps what is done",
+     cmd_batch},
     {"replay", "pltrack replay FILE [--speed X] [--from S] [--to S] [--loop N] [--format bin|txt] [--sensor S] [--topic NAME] [--quiet]",
      "write a recording's events to standard output at its own pace (times --speed), for a live pipeline without a "
      "camera: pltrack replay rec.raw | pltrack track - --tracks -",

@@ -3,6 +3,7 @@ add_library(pltrack_pipeline
   track_run.cpp
   params_json.cpp
   backends.cpp
+  batch.cpp
 )
 target_include_directories(pltrack_pipeline PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_pipeline PUBLIC pltrack_tracker pltrack_reference pltrack_io)

@@ -145,6 +145,10 @@ struct TrackRun::State {
     arrived = std::chrono::steady_clock::now();
     rows_before = recorder.track_rows();
     if (pushed == 0 && !b.empty() && options.relative_time) recorder.set_relative_time(b.t[0]);
+    if (!b.empty()) {
+      if (pushed == 0) first_t = b.t.front();
+      last_t = b.t.back();
+    }
     pushed += b.size();
     if (options.progress) options.progress(pushed);
   }
@@ -164,6 +168,7 @@ struct TrackRun::State {
   Backend* driven = nullptr;  // owned by tracker
   Tracker tracker;
   std::uint64_t pushed = 0;
+  Micros first_t = 0, last_t = 0;
   std::chrono::steady_clock::time_point start;
   std::chrono::steady_clock::time_point arrived;  // of the chunk being tracked
   std::uint64_t rows_before = 0;
@@ -251,6 +256,8 @@ TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& cou
   f.wall_s = wall;
   f.events_per_s = wall > 0 ? static_cast<double>(f.events) / wall : 0.0;
   f.track_rows = s_->recorder.track_rows();
+  f.first_t = s_->first_t;
+  f.last_t = s_->last_t;
   delay_figures(std::move(s_->delays), f);
   f.shed_events = s_->shed_events;
   f.shed_batches = s_->shed_batches;

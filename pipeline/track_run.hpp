@@ -50,6 +50,7 @@ struct TrackFigures {
   double wall_s = 0;
   double events_per_s = 0;
   std::uint64_t track_rows = 0;
+  Micros first_t = 0, last_t = 0;  // the stream's first and last event (0, 0 without events)
   // Processing delay: wall time from a read chunk's arrival to the writing
   // of the last rows it produced, over the chunks that produced rows.
   std::uint64_t delay_chunks = 0;

@@ -5,4 +5,5 @@ pltrack_add_test(test_apps
     test_outputs.cpp
     test_progress.cpp
     test_plot.cpp
+    test_batch.cpp
   LIBS pltrack_pipeline PNG::PNG)
