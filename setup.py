@@ -32,19 +32,22 @@ class CMakeBuild(build_ext):
                                "-DPLTRACK_BUILD_TESTS=OFF", "-DPLTRACK_BUILD_BENCH=OFF",
                                "-DPython_EXECUTABLE=" + sys.executable])
         subprocess.check_call(["cmake", "--build", build, "-j", jobs, "--target", "pltrack_python"])
-        built = [f for f in os.listdir(os.path.join(build, "python")) if f.startswith("pltrack") and f.endswith(".so")]
+        package = os.path.join(build, "python", "pltrack")
+        built = [f for f in os.listdir(package) if f.startswith("_pltrack") and f.endswith(".so")]
         if len(built) != 1:
-            raise RuntimeError("expected one module in " + os.path.join(build, "python") + ", found " + str(built))
+            raise RuntimeError("expected one module in " + package + ", found " + str(built))
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        shutil.copyfile(os.path.join(build, "python", built[0]), target)
+        shutil.copyfile(os.path.join(package, built[0]), target)
 
 
 setup(
     name="pltrack",
     version=project_version(),
     description="Line (power line) tracking in event-camera streams",
-    ext_modules=[Extension("pltrack", sources=[])],
+    packages=["pltrack"],
+    package_dir={"pltrack": "python/pltrack"},
+    ext_modules=[Extension("pltrack._pltrack", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     zip_safe=False,
 )

@@ -26,5 +26,6 @@ configure_file(${PLTRACK_ROOT}/cmake/pltrack.pc.in ${CMAKE_BINARY_DIR}/pltrack.p
 install(FILES ${CMAKE_BINARY_DIR}/pltrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 install(FILES ${PLTRACK_ROOT}/tools/plot.py DESTINATION ${PLTRACK_SHARE_DIR} COMPONENT runtime)
 if(TARGET pltrack_python)
-  install(TARGETS pltrack_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages COMPONENT runtime)
+  install(TARGETS pltrack_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/pltrack COMPONENT runtime)
+  install(FILES ${PLTRACK_PYTHON_FILES} DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/pltrack COMPONENT runtime)
 endif()

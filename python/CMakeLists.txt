@@ -33,8 +33,14 @@ endif()
 # without LTO like every other target). Defining the variable is what makes
 # pybind11_add_module leave pybind11::lto out.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+# The package build/python/pltrack/: the compiled core (_pltrack) beside
+# the Python files of python/pltrack/ (copied at every build).
 pybind11_add_module(pltrack_python module.cpp arrays.cpp)
-set_target_properties(pltrack_python PROPERTIES OUTPUT_NAME pltrack LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+set_target_properties(pltrack_python PROPERTIES OUTPUT_NAME _pltrack LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/pltrack)
 target_link_libraries(pltrack_python PRIVATE pltrack_pipeline)
+set(PLTRACK_PYTHON_FILES ${CMAKE_CURRENT_SOURCE_DIR}/pltrack/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/pltrack/dask.py)
+add_custom_command(TARGET pltrack_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PLTRACK_PYTHON_FILES} ${CMAKE_BINARY_DIR}/python/pltrack/)
+set(PLTRACK_PYTHON_FILES ${PLTRACK_PYTHON_FILES} PARENT_SCOPE)
 # For tests/python: the interpreter the module is built for.
 set(PLTRACK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

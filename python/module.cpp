@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "core/batching.hpp"
+#include "io/file.hpp"
 #include "io/info.hpp"
 #include "io/reader.hpp"
 #include "io/sensor.hpp"
+#include "pipeline/batch.hpp"
 #include "pipeline/params_json.hpp"
 #include "pipeline/track_run.hpp"
 #include "python/arrays.hpp"
@@ -211,10 +213,83 @@ class StreamTracker {
   bool finished_ = false;
 };
 
+py::dict row_dict(const BatchRow& r) {
+  py::dict d;
+  d["file"] = r.file;
+  d["format"] = r.format;
+  d["events"] = r.events;
+  d["duration_s"] = r.duration_s;
+  d["lines_with_id"] = r.lines_with_id;
+  d["mean_lifetime_s"] = r.mean_lifetime_s;
+  d["events_per_s"] = r.events_per_s;
+  d["status"] = r.status;
+  d["error"] = r.error;
+  return d;
+}
+
+BatchRow dict_row(const py::dict& d) {
+  BatchRow r;
+  r.file = d["file"].cast<std::string>();
+  r.format = d["format"].cast<std::string>();
+  r.events = d["events"].cast<std::uint64_t>();
+  r.duration_s = d["duration_s"].cast<double>();
+  r.lines_with_id = d["lines_with_id"].cast<std::uint64_t>();
+  r.mean_lifetime_s = d["mean_lifetime_s"].cast<double>();
+  r.events_per_s = d["events_per_s"].cast<double>();
+  r.status = d["status"].cast<std::string>();
+  r.error = d["error"].cast<std::string>();
+  return r;
+}
+
+// The batch's pieces for pltrack.dask (python/pltrack/dask.py): the same
+// inputs, outputs, rows and summary.csv as `pltrack batch`.
+void add_batch_functions(py::module_& m) {
+  m.def("_batch_inputs", [](const std::vector<std::string>& args) {
+    std::vector<std::pair<std::string, std::string>> out;
+    try {
+      for (const BatchItem& i : batch_inputs(args)) out.emplace_back(i.input, i.name);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    return out;
+  });
+  m.def("_batch_outputs", [](const std::string& out_dir, const std::string& name, bool labels) {
+    const BatchOutputs o = batch_outputs(out_dir, BatchItem{"", name}, labels);
+    return py::make_tuple(o.tracks, o.labels, o.summary);
+  });
+  m.def(
+      "_track_to_outputs",
+      [](const std::string& input, const std::string& name, const std::string& out_dir, bool labels,
+         const std::string& backend, py::handle params, const py::kwargs& overrides) {
+        const TrackOptions o = track_options(backend, params, std::nullopt, overrides);
+        BatchRow row;
+        {
+          py::gil_scoped_release release;
+          row = track_to_outputs(BatchItem{input, name}, batch_outputs(out_dir, BatchItem{input, name}, labels), o);
+        }
+        return row_dict(row);
+      },
+      py::arg("input"), py::arg("name"), py::arg("out_dir"), py::arg("labels") = false, py::arg("backend") = "reference",
+      py::arg("params") = py::none());
+  m.def("_read_batch_csv", [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    py::list rows;
+    for (const BatchRow& r : parse_batch_csv(ss.str())) rows.append(row_dict(r));
+    return rows;
+  });
+  m.def("_write_batch_csv", [](const std::string& path, const py::list& rows) {
+    std::string csv = kBatchCsvHeader;
+    for (const py::handle r : rows) csv += batch_csv_row(dict_row(r.cast<py::dict>()));
+    io::write_file_atomic(path, csv);
+  });
+}
+
 }  // namespace
 }  // namespace pltrack::python
 
-PYBIND11_MODULE(pltrack, m) {
+PYBIND11_MODULE(_pltrack, m) {
   namespace py = pybind11;
   using namespace pltrack::python;
   m.doc() = "pltrack: line tracking in event-camera streams (C++ core; see README.md)";
@@ -248,4 +323,5 @@ PYBIND11_MODULE(pltrack, m) {
       .def("finish", &StreamTracker::finish,
            "Ends the stream: a TrackResult with the last track rows, every label (labels=True) and the summary.")
       .def_property_readonly("sensor", [](const StreamTracker& t) { return py::make_tuple(t.sensor().width, t.sensor().height); });
+  add_batch_functions(m);
 }

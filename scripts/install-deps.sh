@@ -15,6 +15,7 @@ PACKAGES=(
   libpng-dev libgif-dev ffmpeg          # pltrack render: PNG, GIF, mp4
   python3-matplotlib                    # tools/plot.py (for /usr/bin/python3)
   python3-pip python3-venv python3-setuptools  # pip install . of the Python module
+  python3-distributed python3-dask      # pltrack.dask (python/pltrack/dask.py) and its tests
   dpkg-dev                              # cpack's Debian packages (dpkg-shlibdeps)
   # ROS 1 (ros/, scripts/ros-check.sh): roscpp, catkin, message generation,
   # rosbag, roscore, rostopic, the message packages the node uses
