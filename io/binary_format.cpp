@@ -115,7 +115,7 @@ class BinaryReader final : public FileReader {
   // the part read keeps its place at the buffer's start).
   bool refill() {
     const std::size_t rest = len_ - pos_;
-    std::memmove(buf_.data(), buf_.data() + pos_, rest);
+    if (rest > 0) std::memmove(buf_.data(), buf_.data() + pos_, rest);  // (an empty body has no buffer at all)
     pos_ = 0;
     len_ = rest;
     while (len_ < 8) {

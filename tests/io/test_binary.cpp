@@ -114,6 +114,18 @@ TEST(BinaryReader, CorruptFiles) {
   check("back.bin", back, {"byte 32", "goes backwards"});
 }
 
+// A file of just its header holds no events (a recording stopped at once);
+// also from a pipe. (Under UBSan: the empty body has no buffer to move.)
+TEST(BinaryReader, HeaderOnlyHoldsNoEvents) {
+  TempDir d;
+  write_bytes(d.file("empty.bin"), binary_header(128, 128));
+  auto r = io::open_binary_reader(d.file("empty.bin"), {});
+  EventBatch b;
+  EXPECT_FALSE(r->next_batch(b, 100));
+  EXPECT_TRUE(b.empty());
+  EXPECT_EQ(r->sensor().width, 128);
+}
+
 // The reader keeps valid events in a fast loop and hands any other to the
 // validator: invalid events scattered over several read buffers and
 // batches must give the validator's result event by event (kept events,
