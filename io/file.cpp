@@ -1,6 +1,8 @@
 #include "io/file.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -142,6 +144,25 @@ bool is_special_file(const std::string& path) {
          !std::filesystem::is_directory(st);
 }
 
+std::string temporary_path(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  const std::string prefix = p.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    // ESRCH: no such process. A live one (or one we may not signal: EPERM) keeps its file.
+    if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
+
 AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {  // standard output: nothing to rename, nothing to remove
     to_stdout_ = true;
@@ -161,8 +182,18 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
     std::filesystem::create_directories(parent, ec);
     if (ec) throw std::runtime_error(path_ + ": cannot create the folder " + parent.string() + ": " + ec.message());
   }
-  tmp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
-  f_ = std::fopen(tmp_path_.c_str(), "wb");
+  remove_stale_temporaries(path_);
+  tmp_path_ = temporary_path(path_);
+#ifdef O_TMPFILE
+  const std::string dir = parent.empty() ? std::string(".") : parent.string();
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd >= 0) {
+    f_ = ::fdopen(fd, "wb");
+    if (!f_) ::close(fd);
+    unnamed_ = f_ != nullptr;
+  }
+#endif
+  if (!f_) f_ = std::fopen(tmp_path_.c_str(), "wb");  // no unnamed files here: a named temporary
   if (!f_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
 }
@@ -174,7 +205,7 @@ AtomicOutputFile::~AtomicOutputFile() {
   }
   if (!committed_) {
     if (f_) std::fclose(f_);
-    if (!direct_) std::remove(tmp_path_.c_str());
+    if (!direct_ && !unnamed_) std::remove(tmp_path_.c_str());
   }
 }
 
@@ -196,9 +227,20 @@ void AtomicOutputFile::commit() {
     return;
   }
   const bool ok = std::fflush(f_) == 0;
+  if (!ok) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  if (unnamed_) {
+    // The unnamed file gets its temporary name (it must be open for that),
+    // then the name moves onto the target as for a named temporary.
+    const std::string self = "/proc/self/fd/" + std::to_string(::fileno(f_));
+    std::remove(tmp_path_.c_str());  // a leftover of a pid reused: linkat does not replace
+    if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp_path_.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      throw std::runtime_error(path_ + ": cannot name the temporary file: " + std::strerror(errno));
+    }
+    unnamed_ = false;  // from here on a failure removes the name
+  }
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (!ok || !closed) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  if (!closed) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
   if (direct_) {
     committed_ = true;
     return;

@@ -69,11 +69,25 @@ class InputFile {
 // /dev/null by a regular file), and there is no earlier content to keep.
 bool is_special_file(const std::string& path);
 
-// Writes to "<path>.tmp-<pid>" and renames onto <path> in commit(), so an
-// error half way leaves any earlier file at <path> untouched. Without
-// commit() the temporary file is removed. Missing parent folders are
-// created. The path "-" is standard output (written as it comes); a device,
-// FIFO or socket (is_special_file) is written directly.
+// The temporary name of an output while it is written: "<path>.tmp-<pid>".
+std::string temporary_path(const std::string& path);
+// Removes the temporaries of `path` that processes no longer running left
+// behind ("<path>.tmp-<pid>" of a dead pid: a crash, a kill -9), so that a
+// tracker restarted again and again does not fill the disk. Writers of
+// outputs call it before they write.
+void remove_stale_temporaries(const std::string& path);
+
+// Writes an output so that it appears at <path> only whole, in commit():
+// an error half way, or a crash, leaves any earlier file at <path>
+// untouched. The content goes to an unnamed file in <path>'s folder
+// (Linux O_TMPFILE), which the kernel frees if the process dies before
+// commit(); commit() gives it the temporary name and renames it onto
+// <path> (only a crash between those two steps leaves a name behind, which
+// remove_stale_temporaries takes away at the next run). Where the
+// filesystem has no unnamed files, the content goes to the temporary name
+// from the start. Missing parent folders are created. The path "-" is
+// standard output (written as it comes); a device, FIFO or socket
+// (is_special_file) is written directly.
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path);
@@ -93,6 +107,7 @@ class AtomicOutputFile {
   std::string path_;
   std::string tmp_path_;
   std::FILE* f_ = nullptr;
+  bool unnamed_ = false;  // an O_TMPFILE file: nothing at tmp_path_ until commit()
   bool committed_ = false;
   bool to_stdout_ = false;
   bool direct_ = false;  // a special file, written in place

@@ -23,7 +23,7 @@ constexpr hsize_t kChunkMillis = 1 << 12;
 class Hdf5Writer final : public EventWriter {
  public:
   Hdf5Writer(const std::string& path, SensorSize sensor)
-      : path_(path), tmp_path_(path + ".tmp-" + std::to_string(::getpid())), sensor_(sensor) {
+      : path_(path), tmp_path_(temporary_path(path)), sensor_(sensor) {
     // HDF5 needs a file it can seek in, and the temporary file renamed onto a
     // device would replace the device (io::is_special_file).
     if (is_special_file(path)) throw std::runtime_error(path + ": an HDF5 file cannot be written to a device or pipe");
@@ -32,6 +32,8 @@ class Hdf5Writer final : public EventWriter {
                                " does not fit 16-bit coordinates");
     }
     h5::QuietErrors quiet;
+    // libhdf5 writes by name: a named temporary, and those of killed runs go first.
+    remove_stale_temporaries(path);
     file_ = h5::Handle(H5Fcreate(tmp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     check(file_.valid(), "cannot create the file");
     write_attribute("width", sensor.width);

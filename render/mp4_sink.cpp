@@ -24,9 +24,11 @@ std::string shell_quote(const std::string& s) {
 class Mp4Sink final : public FrameSink {
  public:
   Mp4Sink(std::string path, double fps)
-      : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())), fps_(fps) {
+      : path_(std::move(path)), tmp_(io::temporary_path(path_)), fps_(fps) {
     // The temporary file renamed onto a device would replace the device (io::is_special_file).
     if (io::is_special_file(path_)) throw std::runtime_error(path_ + ": a video cannot be written to a device or pipe");
+    // ffmpeg writes by name: a named temporary, and those of killed runs go first.
+    io::remove_stale_temporaries(path_);
   }
   ~Mp4Sink() override {
     if (pipe_) {
