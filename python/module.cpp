@@ -162,9 +162,16 @@ class StreamTracker {
     run_ = std::make_unique<TrackRun>(options_, sensor_, &collector_);
   }
 
+  // Every event is checked before any is tracked, on a copy of the
+  // validator: a bad event raises and leaves the tracker as it was (the
+  // drop counts of drop_invalid too).
   py::array push(py::handle events) {
     Busy busy(*this);
-    const EventBatch b = events_batch(events, validator_, pushed_);
+    io::EventValidator check = validator_;
+    std::uint64_t index = pushed_;
+    const EventBatch b = events_batch(events, check, index);
+    validator_ = check;
+    pushed_ = index;
     {
       py::gil_scoped_release release;
       run_->push(b);

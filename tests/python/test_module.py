@@ -230,6 +230,26 @@ class Track(Tmp):
         with self.assertRaisesRegex(ValueError, "already"):
             tracker.push(ev[:1])
 
+    def test_a_failed_push_leaves_the_tracker_as_it_was(self):
+        ev = pltrack.read(self.stream)
+        sensor = (self.cli_summary["width"], self.cli_summary["height"])
+        tracker = pltrack.Tracker(sensor=sensor, labels=True)
+        half = len(ev) // 2
+        parts = [tracker.push(ev[:half])]
+        bad = ev[half:half + 1000].copy()
+        bad["t"][600] = bad["t"][599] - 1  # back in time, after 600 good events
+        with self.assertRaisesRegex(pltrack.InputError, f"event {half + 600}: .*backwards"):
+            tracker.push(bad)
+        bad = ev[half:half + 1000].copy()
+        bad["x"][10] = 4000
+        with self.assertRaisesRegex(pltrack.InputError, f"event {half + 10}: .*outside"):
+            tracker.push(bad)
+        # Nothing of the failed calls counts: the rest gives the CLI's rows and labels.
+        parts.append(tracker.push(ev[half:]))
+        end = tracker.finish()
+        self.assertEqual(csv_rows(np.concatenate(parts + [end.tracks])), self.cli_tracks)
+        self.assertEqual(labels_csv(end.labels), self.cli_labels)
+
     def test_parameters_as_in_the_cli(self):
         cli("track", "--quiet", self.stream, "--set", "line_reach_px=8", "--no-hibernation",
             "--tracks", self.file("t2.csv"))
