@@ -14,23 +14,27 @@
 // where the replay, sharing the CPUs, fell behind its pace).
 // (scripts/latency.sh makes the table of docs/performance.md from them).
 //
-//   bench_latency PLTRACK INPUT RATE BACKEND [--wall S] [--from S] [--lead S] [-- TRACK_OPTIONS...]
+//   bench_latency PLTRACK INPUT RATE BACKEND [--wall S] [--from S] [--lead S] [--sample FILE] [-- TRACK_OPTIONS...]
 //     RATE: events per second of wall time (the replay's speed follows from
 //     the recording's own rate); --wall: seconds of replay (default 8);
 //     --from: where in the recording to start, s (default 2: lines tracked);
 //     --lead: seconds between starting the tracker and the first event
-//     (default 1: a tracker runs before its camera streams).
+//     (default 1: a tracker runs before its camera streams);
+//     --sample: every second, a line "seconds rss_kb open_fds lag_ms" of the
+//     tracker (lag: the delay of the latest tick; scripts/soak.sh).
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
   const std::string pltrack = argv[1], input = argv[2], backend = argv[4];
   const double rate = std::atof(argv[3]);
   double wall_s = 8, lead_s = 1, from_s = 2;
+  std::string sample_path;
   std::vector<std::string> extra;
   for (int i = 5; i < argc; ++i) {
     const std::string a = argv[i];
@@ -97,6 +102,8 @@ int main(int argc, char** argv) {
       wall_s = std::atof(argv[++i]);
     } else if (a == "--from" && i + 1 < argc) {
       from_s = std::atof(argv[++i]);
+    } else if (a == "--sample" && i + 1 < argc) {
+      sample_path = argv[++i];
     } else if (a == "--lead" && i + 1 < argc) {
       lead_s = std::atof(argv[++i]);
     } else if (a == "--") {
@@ -161,6 +168,37 @@ int main(int argc, char** argv) {
     close(to_child[1]);  // the tracker sees the end of its input
   });
 
+  // The soak's samples: the tracker's memory, descriptors and latest delay, every second.
+  std::atomic<double> latest_delay_ms{0};
+  std::atomic<bool> sampling{!sample_path.empty()};
+  std::thread sampler([&] {
+    if (!sampling) return;
+    FILE* out = std::fopen(sample_path.c_str(), "w");
+    if (!out) return;
+    const std::string proc = "/proc/" + std::to_string(pid);
+    for (int k = 1; sampling; ++k) {
+      std::this_thread::sleep_until(start + std::chrono::seconds(k));
+      long rss = 0;
+      if (FILE* st = std::fopen((proc + "/status").c_str(), "r")) {
+        char line[256];
+        while (std::fgets(line, sizeof line, st)) {
+          if (std::strncmp(line, "VmRSS:", 6) == 0) rss = std::atol(line + 6);
+        }
+        std::fclose(st);
+      }
+      std::size_t fds = 0;
+      std::error_code ec;
+      for (auto it = std::filesystem::directory_iterator(proc + "/fd", ec); !ec && it != std::filesystem::directory_iterator();
+           it.increment(ec)) {
+        ++fds;
+      }
+      if (rss == 0) break;  // the tracker has ended
+      std::fprintf(out, "%d %ld %zu %.3f\n", k, rss, fds, latest_delay_ms.load());
+      std::fflush(out);
+    }
+    std::fclose(out);
+  });
+
   // The rows: the first of each tick is the tick's arrival.
   std::vector<double> delays, tracker_delays;
   std::string pending;
@@ -187,6 +225,7 @@ int main(int argc, char** argv) {
       const double due_s = static_cast<double>(t - replayed_first) / 1e6 / replay.speed;
       const double delay = std::chrono::duration<double>(arrived - start).count() - due_s;
       delays.push_back(delay * 1e3);
+      latest_delay_ms = delay * 1e3;
       // ... and from the write that carried the first event past t: the
       // tracker's own part, without a replay that fell behind its pace.
       {
@@ -198,6 +237,8 @@ int main(int argc, char** argv) {
     }
   }
   writer.join();
+  sampling = false;
+  sampler.join();
   int status = 0;
   rusage ru{};
   wait4(pid, &status, 0, &ru);
