@@ -11,7 +11,10 @@
 # wall time, by the median wall), with the load average before and after.
 #
 #   scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads "1 2"]
-#                            [--opencl] [--tsv FILE] FILE...
+#                            [--designs "coarse fine"] [--opencl] [--tsv FILE] FILE...
+#   --designs LIST: rows of the tbb backend with every hardware thread in
+#                   these designs too (--tbb-design; the default, medium,
+#                   is the --threads rows').
 #   --baseline BIN: an older build's pltrack, its reference and tbb rows
 #                   in the same rounds (for before/after ratios).
 #   --opencl:       an opencl row too (this build's, when `pltrack devices`
@@ -23,17 +26,18 @@
 #                   reads it for its targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pl=build/pltrack base="" rounds=5 threads="1 2" opencl=0 tsv=""
+pl=build/pltrack base="" rounds=5 threads="1 2" designs="" opencl=0 tsv=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --pltrack) pl="$2"; shift 2 ;;
     --baseline) base="$2"; shift 2 ;;
     --rounds) rounds="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
+    --designs) designs="$2"; shift 2 ;;
     --opencl) opencl=1; shift ;;
     --tsv) tsv="$2"; shift 2 ;;
     --) shift; break ;;
-    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads LIST] [--opencl] [--tsv FILE] FILE..." >&2; exit 2 ;;
+    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads LIST] [--designs LIST] [--opencl] [--tsv FILE] FILE..." >&2; exit 2 ;;
     *) break ;;
   esac
 done
@@ -44,6 +48,7 @@ median() { sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+
 # Each configuration: "binary|backend arguments".
 configs=("$pl|reference")
 for t in $threads; do configs+=("$pl|tbb --threads $t"); done
+for d in $designs; do configs+=("$pl|tbb --tbb-design $d"); done
 if [ "$opencl" = 1 ]; then
   if "$pl" devices >/dev/null 2>&1; then configs+=("$pl|opencl"); else echo "no OpenCL device: no opencl row" >&2; fi
 fi
