@@ -22,7 +22,7 @@
 #   --tsv FILE:     appends one line per input and row, tab-separated: input,
 #                   backend, events, scene s, median wall s, best wall s,
 #                   median CPU s, and the per-round ratio to the reference
-#                   (median, first and third quartile); scripts/bench.sh
+#                   (median, first and third quartile, lowest); scripts/bench.sh
 #                   reads it for its targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -93,12 +93,12 @@ for in in "$@"; do
       ref=$base_ref
     fi
     # shellcheck disable=SC2016  # awk's own variables
-    read -r vm vq1 vq3 < <(paste "$tmp/wall.$ref" "$tmp/wall.$k" | awk '{print $1 / $2}' | sort -g |
-      awk '{v[NR] = $1} END {q3 = int(3 * NR / 4); if (q3 < 1) q3 = 1; printf "%.3f %.3f %.3f\n", v[int((NR + 1) / 2)], v[int(NR / 4) + 1], v[q3]}')
+    read -r vm vq1 vq3 vmin < <(paste "$tmp/wall.$ref" "$tmp/wall.$k" | awk '{print $1 / $2}' | sort -g |
+      awk '{v[NR] = $1} END {q3 = int(3 * NR / 4); if (q3 < 1) q3 = 1; printf "%.3f %.3f %.3f %.3f\n", v[int((NR + 1) / 2)], v[int(NR / 4) + 1], v[q3], v[1]}')
     awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v s="$scene" -v name="$name" -v vs="${vm}x ($vq1-$vq3)" \
       'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %.2f | %s |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6, s / w, vs}'
     if [ -n "$tsv" ]; then
-      printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$in" "$name" "$events" "$scene" "$w" "$b" "$c" "$vm" "$vq1" "$vq3" >>"$tsv"
+      printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$in" "$name" "$events" "$scene" "$w" "$b" "$c" "$vm" "$vq1" "$vq3" "$vmin" >>"$tsv"
     fi
   done
   for k in "${!configs[@]}"; do rm -f "$tmp/wall.$k" "$tmp/cpu.$k"; done

@@ -5,7 +5,7 @@
 # within 1.2x of a 6 s one), the backends and thread counts against each
 # other (whole-process runs taking turns, bench_tbb's thread scaling and
 # real-time factors, bench_backends' opencl against the reference in
-# memory) with issue 10's targets checked from those figures, and writes
+# memory) with the targets checked from those figures, and writes
 # docs/performance.md.
 #
 #   scripts/bench.sh [--build DIR] [--baseline DIR] [--runs N] [--rounds N] [--out FILE]
@@ -50,7 +50,7 @@ if [ -f "$data/davis346_apriltag.txt" ]; then
 fi
 backends=(reference)
 "$pl" devices >/dev/null 2>&1 && backends+=(opencl)
-# Issue 10's scenes: dense-64 (5 s, seed 1) and a high-rate gen4 scene
+# The dense scenes: dense-64 (5 s, seed 1) and a high-rate gen4 scene
 # (1280x720, 256 lines, 6.9 M events in 0.2 s: 35 M events/s).
 dense="$work/dense-64-5s.bin" gen4="$work/gen4-0.2s.bin"
 [ -f "$dense" ] || "$pl" simulate dense-64 --seed 1 --duration 5 --out "$dense" --quiet
@@ -161,7 +161,7 @@ cli="$work/backends.md" tsv="$work/backends.tsv"
 : >"$tsv"
 cli_inputs=("$work/flight-60s.bin" "$dense")
 [ -f "$work/apriltag.bin" ] && cli_inputs+=("$work/apriltag.bin")
-cli_args=(--pltrack "$pl" --threads "$threads" --opencl --tsv "$tsv")
+cli_args=(--pltrack "$pl" --threads "$threads" --designs "coarse fine" --opencl --tsv "$tsv")
 [ -n "$baseline" ] && cli_args+=(--baseline "$baseline/pltrack")
 scripts/bench-tbb-cli.sh "${cli_args[@]}" --rounds "$rounds" "${cli_inputs[@]}" >>"$cli"
 scripts/bench-tbb-cli.sh "${cli_args[@]}" --rounds "$(( (rounds + 2) / 3 ))" "$gen4" >>"$cli"
@@ -179,7 +179,7 @@ meps() { awk -v r="$1" 'BEGIN {if (r > 0) printf "%.2f", r / 1e6; else printf "-
 
 # tsv_field INPUT BACKEND COLUMN: one field of bench-tbb-cli.sh's --tsv lines
 # (3 events, 4 scene s, 5 median wall, 6 best wall, 7 CPU, 8 ratio median,
-# 9 and 10 its quartiles).
+# 9 and 10 its quartiles, 11 the lowest ratio of a round).
 tsv_field() { awk -F'\t' -v i="$1" -v b="$2" -v c="$3" '$1 == i && $2 == b {print $c}' "$tsv"; }
 # backends_table LOG: the first Markdown table of a benchmark's output.
 backends_table() { awk '/^\|/ {p = 1; print; next} p {exit}' "$1"; }
@@ -209,30 +209,29 @@ backends_section() {
   echo
   backends_table "$work/bench_backends.log"
   echo
-  echo "### Issue 10's targets, from the figures above"
+  echo "### Targets, from the figures above"
   echo
-  local flight="$work/flight-60s.bin" best="" bestv=0 b w v
-  while IFS=$'\t' read -r i b _ _ w _; do
-    [ "$i" = "$flight" ] || continue
-    case "$b" in *"(baseline)") continue ;; esac
-    v=$(awk -v n="$(tsv_field "$flight" reference 3)" -v w="$w" 'BEGIN {printf "%.2f", n / w / 1e6}')
-    if awk -v a="$v" -v b="$bestv" 'BEGIN {exit !(a > b)}'; then bestv=$v best=$b; fi
-  done <"$tsv"
-  local d2 d2q1 d2q3 inproc oa od wa wd
-  wa=$(tsv_field "$work/apriltag.bin" opencl 8) wd=$(tsv_field "$dense" opencl 8)
-  d2=$(tsv_field "$dense" "tbb --threads 2" 8) d2q1=$(tsv_field "$dense" "tbb --threads 2" 9) d2q3=$(tsv_field "$dense" "tbb --threads 2" 10)
-  inproc=$(awk -F'|' '$2 ~ /dense-64-5s/ && $7 ~ /tbb/ && $8 + 0 == 2 {gsub(/ /, "", $10); print $10}' "$work/bench_tbb.log")
+  met() { awk -v a="$1" -v b="$2" 'BEGIN {print (a != "" && a + 0 >= b) ? "yes" : "no"}'; }
+  # trips INPUT: the round trips printed before and after an input's rounds (the placement).
+  trips() { awk -v f="$1" 'index($0, "input: " f " ") == 1 {p = 1} p && /core-to-core round trip/ {sub(/.*core-to-core round trip: /, ""); r = r (r ? ", " : "") $0; if (++n == 2) exit} END {print r}' "$cli"; }
+  local t2="tbb --threads $(nproc)" in m lo wa wd wf oa od auto
+  auto=$("$pl" track "$work/flight-6s.bin" --quiet --summary /dev/stdout 2>/dev/null | sed -n 's/.*"backend": "\([a-z]*\)".*/\1/p')
+  echo "| target | input | measured (this run): median of the per-round ratios (lowest round) | core-to-core round trip before, after | met |"
+  echo "|---|---|---|---|---|"
+  for in in "$dense" "$work/flight-60s.bin" "$gen4"; do
+    m=$(tsv_field "$in" "$t2" 8) lo=$(tsv_field "$in" "$t2" 11)
+    echo "| tbb with every thread ($(nproc)), whole process: >= 1.5x the reference, >= 1.0x in every round | $(basename "$in") | ${m:-?}x (${lo:-?}x) | $(trips "$in") | $(met "$m" 1.5) / $(met "$lo" 1.0) |"
+  done
+  for in in "$dense" "$work/flight-60s.bin" "$gen4" "$work/apriltag.bin"; do
+    [ -f "$in" ] || continue
+    lo=$(tsv_field "$in" "$t2" 11)
+    echo "| \`--backend auto\` (here: ${auto:-?}, the tbb row) never slower than the reference beyond noise (lowest round >= 0.95x) | $(basename "$in") | lowest round ${lo:-?}x | $(trips "$in") | $(met "$lo" 0.95) |"
+  done
+  wa=$(tsv_field "$work/apriltag.bin" opencl 8) wd=$(tsv_field "$dense" opencl 8) wf=$(tsv_field "$work/flight-60s.bin" opencl 8)
   oa=$(awk -F'|' '$2 ~ /apriltag/ {gsub(/ /, "", $7); print $7}' "$work/bench_backends.log" | head -1)
   od=$(awk -F'|' '$2 ~ /dense-64-5s/ {gsub(/ /, "", $7); print $7}' "$work/bench_backends.log" | head -1)
-  met() { awk -v a="$1" -v b="$2" 'BEGIN {print (a != "" && a + 0 >= b) ? "yes" : "no"}'; }
-  echo "| target | measured (this run) | met |"
-  echo "|---|---|---|"
-  echo "| best backend, whole process, 60 s flight >= 20 M events/s | $best: $bestv M events/s by median wall time | $(met "$bestv" 20) |"
-  # The placement the dense-64 rounds ran in: the round trips printed before and after them.
-  local trips
-  trips=$(awk -v f="$dense" 'index($0, "input: " f " ") == 1 {p = 1} p && /core-to-core round trip/ {sub(/.*core-to-core round trip: /, ""); r = r (r ? ", " : "") $0; if (++n == 2) exit} END {print r}' "$cli")
-  echo "| tbb with 2 threads >= 1.6x the reference on dense-64 (5 s) | whole process ${d2:-?}x (quartiles ${d2q1:-?}-${d2q3:-?}); in one process ${inproc:-?}x; core-to-core round trip before and after the rounds: ${trips:-?} | $(met "$d2" 1.6) (whole process), $(met "$inproc" 1.6) (in one process) |"
-  echo "| opencl on PoCL >= 1.0x the reference on AprilTag and dense-64 | in memory: AprilTag ${oa:-?}x, dense-64 ${od:-?}x; whole process (PoCL's start-up included): AprilTag ${wa:-?}x, dense-64 ${wd:-?}x | $(if [ "$(met "$oa" 1.0)" = yes ] && [ "$(met "$od" 1.0)" = yes ]; then echo yes; else echo no; fi) (in memory) |"
+  echo "| opencl on PoCL, whole process: >= 1.0x the reference | AprilTag, dense-64, flight | ${wa:-?}x, ${wd:-?}x, ${wf:-?}x (in memory: AprilTag ${oa:-?}x, dense-64 ${od:-?}x) | | $(met "$wa" 1.0) / $(met "$wd" 1.0) / $(met "$wf" 1.0) |"
+  echo "| best backend, whole process, 60 s flight >= 20 M events/s | flight | $(awk -v n="$(tsv_field "$work/flight-60s.bin" reference 3)" -v w="$(tsv_field "$work/flight-60s.bin" "$t2" 5)" 'BEGIN {if (w > 0) printf "%.2f", n / w / 1e6}') M events/s (tbb, median wall) | | $(met "$(awk -v n="$(tsv_field "$work/flight-60s.bin" reference 3)" -v w="$(tsv_field "$work/flight-60s.bin" "$t2" 5)" 'BEGIN {if (w > 0) print n / w / 1e6}')" 20) |"
 }
 
 # scripts/latency.sh's block of the current file, before it is rewritten.
@@ -321,7 +320,7 @@ latency_block=""
     done
   done
   echo
-  echo "## Backends and threads (issue 10)"
+  echo "## Backends and threads"
   echo
   backends_section
   echo
@@ -344,10 +343,6 @@ latency_block=""
   if [ -n "$latency_block" ]; then
     echo
     echo "$latency_block"
-  fi
-  if [ -f docs/performance-notes.md ]; then
-    echo
-    cat docs/performance-notes.md
   fi
 } >"$out"
 echo "bench.sh: wrote $out"
