@@ -1,7 +1,7 @@
 // libFuzzer target for one event reader, chosen at compile time with
 // -DPLTRACK_FUZZ_READER=<factory> (open_text_reader, open_binary_reader,
 // open_evt2_reader, open_evt3_reader, open_aedat4_reader, open_rosbag_reader,
-// open_events).
+// open_hdf5_reader, open_events).
 // Each input is written to a scratch file (the readers take paths) and read
 // to the end twice: strict, and with drop_invalid. Anything but a clean read
 // or an io::InputError is a bug: another exception, a crash, a sanitizer
@@ -18,6 +18,7 @@
 #include "io/binary_format.hpp"
 #include "io/evt2_format.hpp"
 #include "io/evt3_format.hpp"
+#include "io/hdf5_format.hpp"
 #include "io/reader.hpp"
 #include "io/rosbag_format.hpp"
 #include "io/text_format.hpp"

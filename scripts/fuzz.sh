@@ -2,6 +2,7 @@
 # Builds the libFuzzer targets of every event reader (clang, ASan + UBSan)
 # into build-fuzz/ and fuzzes each for SECONDS (default 60).
 #   scripts/fuzz.sh [SECONDS]     targets: text binary evt2 evt3 aedat4 rosbag open
+#   FUZZ_TARGETS="hdf5" scripts/fuzz.sh 60    the HDF5 reader (not in the default list)
 # The corpus grows in build-fuzz/corpus/<target> (seeded from tiny
 # hand-made files, fuzz/make_seeds.cpp); crashing inputs land in
 # build-fuzz/crashes/. Exits non-zero if any target finds a crash.
@@ -18,14 +19,22 @@ mkdir -p "$B/obj" "$B/crashes" "$B/corpus"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 FLAGS="-std=c++20 -O1 -g -I. -Wall -Wextra $SAN"
 LIBS="-llz4 -lzstd -lbz2"
+# HDF5 through the project's reader (io/hdf5_reader.cpp, instrumented);
+# libhdf5 itself is Debian's, not instrumented: a crash inside it is found
+# (SEGV, ASan's checks of our side) but not diagnosed in its code.
+HDF5_CFLAGS=$(pkg-config --cflags hdf5 2>/dev/null || true)
+HDF5_LIBS=$(pkg-config --libs hdf5 2>/dev/null || true)
+if [ -n "$HDF5_LIBS" ]; then
+  FLAGS="$FLAGS -DPLTRACK_HAVE_HDF5 $HDF5_CFLAGS"
+  LIBS="$LIBS $HDF5_LIBS"
+fi
 
 # The io library, instrumented for coverage (compiled once, in parallel).
 objs=()
 cmds=()
 for src in io/*.cpp; do
-  # Without PLTRACK_HAVE_HDF5 an HDF5 file gets the "built without HDF5"
-  # InputError: libhdf5 itself (not instrumented) is not what is fuzzed here.
-  case "$src" in io/hdf5_reader.cpp | io/hdf5_writer.cpp) continue ;; esac
+  # Without libhdf5 an HDF5 file gets the "built without HDF5" InputError.
+  case "$src" in io/hdf5_reader.cpp | io/hdf5_writer.cpp) [ -n "$HDF5_LIBS" ] || continue ;; esac
   obj="$B/obj/$(basename "${src%.cpp}").o"
   objs+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] || [ -n "$(find io -name '*.hpp' -newer "$obj")" ]; then
@@ -40,10 +49,17 @@ for o in "${objs[@]}"; do [ -f "$o" ] || { echo "fuzz: failed to build $o" >&2; 
 
 declare -A FACTORY=([text]=open_text_reader [binary]=open_binary_reader [evt2]=open_evt2_reader
                     [evt3]=open_evt3_reader [aedat4]=open_aedat4_reader [rosbag]=open_rosbag_reader
-                    [open]=open_events)
+                    [hdf5]=open_hdf5_reader [open]=open_events)
 declare -A DICT=([evt2]=fuzz/prophesee.dict [evt3]=fuzz/prophesee.dict [aedat4]=fuzz/aedat4.dict
                  [rosbag]=fuzz/rosbag.dict)
-TARGETS=(text binary evt2 evt3 aedat4 rosbag open)
+TARGETS=()
+# hdf5 only when named (FUZZ_TARGETS=hdf5): libhdf5 on malformed files runs
+# out of memory within seconds (docs/formats.md, "HDF5"), which is libhdf5's
+# and would fail every run.
+for t in ${FUZZ_TARGETS:-text binary evt2 evt3 aedat4 rosbag open}; do
+  [ "$t" = hdf5 ] && [ -z "$HDF5_LIBS" ] && continue  # no libhdf5 here
+  TARGETS+=("$t")
+done
 for t in "${TARGETS[@]}"; do
   if [ ! -x "$B/fuzz_$t" ] || [ -n "$(find fuzz io -newer "$B/fuzz_$t" -name '*.[ch]pp')" ]; then
     $CXX $FLAGS -fsanitize=fuzzer -DPLTRACK_FUZZ_READER="${FACTORY[$t]}" fuzz/fuzz_reader.cpp "${objs[@]}" $LIBS -o "$B/fuzz_$t"
@@ -54,6 +70,26 @@ done
 $CXX -std=c++20 -O1 -I. fuzz/make_seeds.cpp $LIBS -o "$B/make_seeds"
 rm -rf "$B/seeds"
 "$B/make_seeds" "$B/seeds"
+# HDF5 seeds in the DSEC layout, small (h5py, for /usr/bin/python3).
+if [ -n "$HDF5_LIBS" ]; then
+  mkdir -p "$B/seeds/hdf5"
+  /usr/bin/python3 - "$B/seeds/hdf5" <<'PY' || echo "fuzz: no HDF5 seeds (python3-h5py missing?)" >&2
+import sys, numpy as np, h5py
+d = sys.argv[1]
+def write(name, t, x, y, p, offset=0, ms=True, attrs=True):
+    with h5py.File(f"{d}/{name}", "w") as f:
+        g = f.create_group("events")
+        g["t"] = np.asarray(t, np.uint32); g["x"] = np.asarray(x, np.uint16)
+        g["y"] = np.asarray(y, np.uint16); g["p"] = np.asarray(p, np.uint8)
+        f["t_offset"] = np.int64(offset)
+        if ms:
+            f["ms_to_idx"] = np.searchsorted(np.asarray(t), np.arange(0, (max(t) // 1000 + 2) * 1000, 1000)).astype(np.uint64)
+        if attrs:
+            f.attrs["width"] = 640; f.attrs["height"] = 480
+write("basic.h5", [0, 5, 1000, 2500], [1, 639, 3, 4], [2, 479, 5, 6], [1, 0, 1, 0], offset=1000)
+write("bare.h5", [10, 20], [1, 2], [3, 4], [0, 1], ms=False, attrs=False)
+PY
+fi
 
 # One target per core at a time (FUZZ_JOBS overrides).
 JOBS="${FUZZ_JOBS:-$(nproc)}"
@@ -61,7 +97,16 @@ run_target() {
   local t=$1 dict=() rc=0
   mkdir -p "$B/corpus/$t"
   [ -n "${DICT[$t]:-}" ] && dict=(-dict="${DICT[$t]}")
-  "$B/fuzz_$t" "$B/corpus/$t" "$B/seeds/$t" "${dict[@]}" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+  # libhdf5 leaks on many malformed files (its own allocations, not ours):
+  # leaks are not reported for that target; crashes and our errors are.
+  # It also asks malloc for absurd sizes (petabytes) from malformed metadata
+  # and copes when it gets null, as the real malloc gives: so does ASan here.
+  local env=()
+  if [ "$t" = hdf5 ]; then
+    dict+=(-detect_leaks=0)
+    env=(ASAN_OPTIONS=allocator_may_return_null=1)
+  fi
+  env "${env[@]}" "$B/fuzz_$t" "$B/corpus/$t" "$B/seeds/$t" "${dict[@]}" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
     -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$B/crashes/$t-" >"$B/fuzz_$t.log" 2>&1 || rc=$?
   echo "$rc" >"$B/fuzz_$t.rc"
 }
