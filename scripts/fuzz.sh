@@ -1,14 +1,27 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of every event reader (clang, ASan + UBSan)
-# into build-fuzz/ and fuzzes each for SECONDS (default 60).
-#   scripts/fuzz.sh [SECONDS]     targets: text binary evt2 evt3 aedat4 rosbag open
+# into build-fuzz/ and fuzzes each for SECONDS (default 60), or for N
+# executions (--execs N: a campaign).
+#   scripts/fuzz.sh [SECONDS] | --execs N [--keep]
+#                                 targets: text binary evt2 evt3 aedat4 rosbag open
 #   FUZZ_TARGETS="hdf5" scripts/fuzz.sh 60    the HDF5 reader (not in the default list)
-# The corpus grows in build-fuzz/corpus/<target> (seeded from tiny
-# hand-made files, fuzz/make_seeds.cpp); crashing inputs land in
-# build-fuzz/crashes/. Exits non-zero if any target finds a crash.
+# Each target first replays the kept corpus, fuzz/corpus/<target> (every
+# run: CI replays it under ASan + UBSan before its new fuzzing), with the
+# seeds (tiny hand-made files, fuzz/make_seeds.cpp); new inputs go to
+# build-fuzz/corpus/<target>, crashing ones to build-fuzz/crashes/.
+# --keep merges what the run found into fuzz/corpus/<target>, minimised
+# (libFuzzer -merge=1: only inputs that add coverage), for a commit.
+# Exits non-zero if any target finds a crash.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SECONDS_PER_TARGET="${1:-60}"
+SECONDS_PER_TARGET=60 EXECS="" KEEP=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --execs) EXECS="$2"; shift 2 ;;
+    --keep) KEEP=1; shift ;;
+    *) SECONDS_PER_TARGET="$1"; shift ;;
+  esac
+done
 CXX="${FUZZ_CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
 if [ -z "$CXX" ]; then
   echo "fuzz: clang++ not found (scripts/install-deps.sh installs clang-14)" >&2
@@ -106,7 +119,10 @@ run_target() {
     dict+=(-detect_leaks=0)
     env=(ASAN_OPTIONS=allocator_may_return_null=1)
   fi
-  env "${env[@]}" "$B/fuzz_$t" "$B/corpus/$t" "$B/seeds/$t" "${dict[@]}" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+  local limit=(-max_total_time="$SECONDS_PER_TARGET") kept=()
+  [ -n "$EXECS" ] && limit=(-runs="$EXECS")
+  [ -d "fuzz/corpus/$t" ] && kept=("fuzz/corpus/$t")
+  env "${env[@]}" "$B/fuzz_$t" "$B/corpus/$t" "${kept[@]}" "$B/seeds/$t" "${dict[@]}" "${limit[@]}" -timeout=10 \
     -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$B/crashes/$t-" >"$B/fuzz_$t.log" 2>&1 || rc=$?
   echo "$rc" >"$B/fuzz_$t.rc"
 }
@@ -128,9 +144,24 @@ for t in "${TARGETS[@]}"; do
     summary+=$(printf '%-7s CRASH (rc %d) after %s runs: see %s and %s' "$t" "$rc" "$runs" "$log" "$B/crashes/")$'\n'
     grep -E "ERROR|SUMMARY|contract|Test unit written" "$log" | head -5 >&2 || true
   else
-    summary+=$(printf '%-7s ok: %s runs in %ss, coverage %s edges, corpus %s files' "$t" "$runs" "$SECONDS_PER_TARGET" "$cov" \
+    summary+=$(printf '%-7s ok: %s runs, coverage %s edges, corpus %s files' "$t" "$runs" "$cov" \
       "$(ls "$B/corpus/$t" | wc -l)")$'\n'
   fi
 done
-printf 'fuzz summary (%ss per target):\n%s' "$SECONDS_PER_TARGET" "$summary"
+per="${SECONDS_PER_TARGET}s"
+[ -n "$EXECS" ] && per="$EXECS executions"
+printf 'fuzz summary (%s per target):\n%s' "$per" "$summary"
+if [ "$KEEP" = 1 ] && [ "$failed" = 0 ]; then
+  for t in "${TARGETS[@]}"; do
+    new="$B/kept-$t"
+    rm -rf "$new"
+    mkdir -p "$new" "fuzz/corpus/$t"
+    # shellcheck disable=SC2046
+    "$B/fuzz_$t" -merge=1 $( [ "$t" = hdf5 ] && echo -detect_leaks=0 ) "$new" "fuzz/corpus/$t" "$B/corpus/$t" "$B/seeds/$t" \
+      >"$B/merge_$t.log" 2>&1
+    rm -rf "fuzz/corpus/$t"
+    mv "$new" "fuzz/corpus/$t"
+    echo "kept corpus $t: $(ls "fuzz/corpus/$t" | wc -l) files, $(du -sk "fuzz/corpus/$t" | cut -f1) KB"
+  done
+fi
 exit $failed
