@@ -1,7 +1,9 @@
 # pltrack as a user installs it: the install tree (relocatable, the embed
 # example built against it, pkg-config, the Python module), the Debian
-# package, and `pip install .` into a venv. Native builds only.
-if(NOT CMAKE_CROSSCOMPILING)
+# package, and `pip install .` into a venv. Native builds without a
+# sanitizer only (an instrumented libpltrack cannot be loaded by the plain
+# example program).
+if(NOT CMAKE_CROSSCOMPILING AND NOT PLTRACK_SANITIZE AND NOT PLTRACK_TSAN)
   add_test(NAME Install.TreeIsRelocatableAndTheExampleGivesTheClisRows
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install_tree.sh ${CMAKE_BINARY_DIR} ${PLTRACK_ROOT})
   add_test(NAME Install.DebianPackageUnpacksAndRuns
