@@ -234,9 +234,9 @@ backends_section() {
   echo "| best backend, whole process, 60 s flight >= 20 M events/s | flight | $(awk -v n="$(tsv_field "$work/flight-60s.bin" reference 3)" -v w="$(tsv_field "$work/flight-60s.bin" "$t2" 5)" 'BEGIN {if (w > 0) printf "%.2f", n / w / 1e6}') M events/s (tbb, median wall) | | $(met "$(awk -v n="$(tsv_field "$work/flight-60s.bin" reference 3)" -v w="$(tsv_field "$work/flight-60s.bin" "$t2" 5)" 'BEGIN {if (w > 0) print n / w / 1e6}')" 20) |"
 }
 
-# scripts/latency.sh's block of the current file, before it is rewritten.
-latency_block=""
-[ -f "$out" ] && latency_block=$(sed -n '/<!-- latency:begin/,/<!-- latency:end/p' "$out")
+# The blocks other scripts own (latency.sh, bench-batch.sh, soak.sh), before the file is rewritten.
+. scripts/doc-block.sh
+kept_blocks=$(doc_blocks "$out")
 
 {
   echo "# Performance"
@@ -339,10 +339,10 @@ latency_block=""
   echo "build-bench/bench/bench_tbb --input FILE.bin --repetitions 7 --benchmark_enable_random_interleaving=true"
   echo "build-bench/bench/core_latency          # the round trip of a cache line between CPU 0 and the others"
   echo '```'
-  # The live latency table is scripts/latency.sh's: kept as it was.
-  if [ -n "$latency_block" ]; then
+  # The live latency, batch and soak tables are their scripts': kept as they were.
+  if [ -n "$kept_blocks" ]; then
     echo
-    echo "$latency_block"
+    echo "$kept_blocks"
   fi
 } >"$out"
 echo "bench.sh: wrote $out"

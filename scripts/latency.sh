@@ -115,12 +115,6 @@ table=$(
   echo "<!-- latency:end -->"
 )
 echo "$table"
-if [ -f "$out" ] && grep -q '<!-- latency:begin' "$out"; then
-  awk -v block="$table" '
-    /<!-- latency:begin/ { print block; skip = 1; next }
-    /<!-- latency:end/ { skip = 0; next }
-    !skip { print }' "$out" >"$out.tmp" && mv "$out.tmp" "$out"
-else
-  printf '\n%s\n' "$table" >>"$out"
-fi
+. scripts/doc-block.sh
+echo "$table" | doc_block_put latency "$out"
 echo "latency.sh: wrote $out" >&2

@@ -6,11 +6,12 @@
 # sampled every second (bench/latency.cpp --sample). Prints the samples'
 # summary per minute and whether they stay flat: RSS of the last minute
 # within 5 % (and 2 MB) of the second minute's, the same descriptors, the
-# p99 delay of the last minute within 2x of the second's.
-#   scripts/soak.sh [--minutes M] [--speed X] [--backend B] [--build DIR] [--out SAMPLES]
+# p99 delay of the last minute within 2x of the second's. The per-minute
+# table goes into docs/performance.md (its soak block; --doc FILE elsewhere).
+#   scripts/soak.sh [--minutes M] [--speed X] [--backend B] [--build DIR] [--out SAMPLES] [--doc FILE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-minutes=30 speed=1 backend=reference build=build-bench out=""
+minutes=30 speed=1 backend=reference build=build-bench out="" doc=docs/performance.md
 while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) minutes="$2"; shift 2 ;;
@@ -18,7 +19,8 @@ while [ $# -gt 0 ]; do
     --backend) backend="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    *) echo "usage: scripts/soak.sh [--minutes M] [--speed X] [--backend B] [--build DIR] [--out SAMPLES]" >&2; exit 2 ;;
+    --doc) doc="$2"; shift 2 ;;
+    *) echo "usage: scripts/soak.sh [--minutes M] [--speed X] [--backend B] [--build DIR] [--out SAMPLES] [--doc FILE]" >&2; exit 2 ;;
   esac
 done
 if [ -f "$build/CMakeCache.txt" ]; then cmake -S . -B "$build" >/dev/null; else
@@ -33,21 +35,34 @@ rate=$(awk -v e="$events" -v s="$speed" 'BEGIN {printf "%.0f", e / 60 * s}')
 echo "soak: $minutes min of the flight at ${speed}x ($rate events/s), backend $backend; samples in $out"
 line=$("$build/bench/bench_latency" "$build/pltrack" "$flight" "$rate" "$backend" --wall "$((minutes * 60))" --from 0 --lead 1 --sample "$out")
 echo "soak: $line"
-awk -v minutes="$minutes" '
-  { m = int(($1 - 1) / 60) + 1; n[m]++; rss[m] = ($2 > rss[m] ? $2 : rss[m]); fd_lo[m] = (n[m] == 1 || $3 < fd_lo[m]) ? $3 : fd_lo[m];
+summary=$(awk -v minutes="$minutes" '
+  { m = int(($1 - 1) / 60) + 1; if (m > minutes) next; n[m]++; rss[m] = ($2 > rss[m] ? $2 : rss[m]); fd_lo[m] = (n[m] == 1 || $3 < fd_lo[m]) ? $3 : fd_lo[m];
     fd_hi[m] = ($3 > fd_hi[m] ? $3 : fd_hi[m]); lag[m, n[m]] = $4 }
   END {
-    printf "%-6s %10s %8s %12s %12s\n", "minute", "max RSS MB", "fds", "median lag", "p99 lag ms"
+    print "| minute | max RSS MB | descriptors | median delay ms | p99 delay ms |"
+    print "|---:|---:|---|---:|---:|"
     for (m = 1; m in n; m++) {
       k = n[m]; for (i = 1; i <= k; i++) v[i] = lag[m, i]
       for (i = 2; i <= k; i++) { x = v[i]; for (j = i - 1; j >= 1 && v[j] > x; j--) v[j + 1] = v[j]; v[j + 1] = x }
       med[m] = v[int((k + 1) / 2)]; p99[m] = v[int(k * 0.99 + 0.999)]
-      printf "%-6d %10.1f %8s %12.3f %12.3f\n", m, rss[m] / 1024, fd_lo[m] "-" fd_hi[m], med[m], p99[m]
+      printf "| %d | %.1f | %s | %.3f | %.3f |\n", m, rss[m] / 1024, fd_lo[m] "-" fd_hi[m], med[m], p99[m]
       last = m
     }
     ref = (last >= 2) ? 2 : 1
     flat = (rss[last] <= rss[ref] * 1.05 + 2048) && (fd_lo[last] == fd_lo[ref] && fd_hi[last] == fd_hi[ref]) && (p99[last] <= 2 * p99[ref] + 1)
-    printf "soak: %s (RSS %.1f -> %.1f MB, fds %s -> %s, p99 lag %.3f -> %.3f ms; minute %d against minute %d)\n",
+    printf "\nsoak: %s (RSS %.1f -> %.1f MB, descriptors %s -> %s, p99 delay %.3f -> %.3f ms; minute %d against minute %d)\n",
       flat ? "flat" : "NOT FLAT", rss[ref] / 1024, rss[last] / 1024, fd_lo[ref] "-" fd_hi[ref], fd_lo[last] "-" fd_hi[last], p99[ref], p99[last], last, ref
-    exit flat ? 0 : 1
-  }' "$out"
+  }' "$out")
+echo "$summary"
+rt=$("$build/bench/core_latency" --max-pairs 1 2>/dev/null | awk '{print $3}')
+{
+  echo "<!-- soak:begin (scripts/soak.sh) -->"
+  echo "## Soak (\`scripts/soak.sh\`)"
+  echo
+  echo "Generated on $(date -u +%Y-%m-%d): \`scripts/soak.sh --minutes $minutes --speed $speed --backend $backend\`, the 60 s flight looped into \`pltrack track - --tracks -\` at $rate events/s, $(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), core-to-core round trip ${rt:-?} ns after the run. Sampled every second: the tracker's RSS and open descriptors, the latest tick's delay. Flat: the last minute's RSS within 5 % (+2 MB) of the second minute's, the same descriptors, p99 delay within 2x (+1 ms)."
+  echo
+  echo "$summary"
+  echo "<!-- soak:end -->"
+} | { . scripts/doc-block.sh; doc_block_put soak "$doc"; }
+echo "soak: wrote $doc" >&2
+case "$summary" in *"soak: flat"*) exit 0 ;; *) exit 1 ;; esac
