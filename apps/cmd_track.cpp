@@ -39,6 +39,7 @@ Params take_params(Args& args) {
 TrackOptions take_track_options(Args& args, bool resolve_auto) {
   TrackOptions o;
   o.reader = take_reader_options(args);
+  o.reader.time_markers = args.flag("--time-markers");
   o.params = take_params(args);
   // auto (the default): the fastest backend this machine has; the outputs are the same.
   o.backend = args.value("--backend").value_or("auto");

@@ -54,6 +54,9 @@ constexpr Entry kOptions[] = {
      "                       the tracker has caught up (default: off, every event counts)\n"
      "  --stream-speed X     stream seconds per wall second of the live input, for --max-lag-ms: 1 for a\n"
      "                       camera, X behind `pltrack replay --speed X` (default: 1)\n"
+     "  --time-markers       EVT 2.0 / 3.0: the time words decide ticks too, so that a live stream's rows\n"
+     "                       come while no events do (a still scene); an event earlier than a time word is\n"
+     "                       then going backwards (default: off: ticks by events, as the spec)\n"
      "  --quiet              no progress line and no report on stderr (default: both, progress on a terminal)\n"
      "  An output \"-\" is standard output; missing folders of outputs are created.\n"},
     {"params",

@@ -12,7 +12,9 @@ class BatchSource {
  public:
   virtual ~BatchSource() = default;
   // Clears `out`, then appends up to `max_events` next events (max_events > 0).
-  // Returns false when the stream is exhausted and `out` stays empty.
+  // Returns false when the stream is exhausted and `out` stays empty. A
+  // source may return a batch with no events but a time_floor (the stream's
+  // time has passed it, io::ReaderOptions::time_markers).
   virtual bool next_batch(EventBatch& out, std::size_t max_events) = 0;
 };
 

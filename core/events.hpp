@@ -38,6 +38,10 @@ struct EventBatch {
   std::vector<std::uint16_t> x;
   std::vector<std::uint16_t> y;
   std::vector<std::uint8_t> p;
+  // A time the stream has passed by the end of this batch: every later
+  // event is at or after it (a format's time-only words, io::ReaderOptions::
+  // time_markers); kNever: none known. A batch may hold only this.
+  Micros time_floor = kNever;
 
   std::size_t size() const { return t.size(); }
   bool empty() const { return t.empty(); }
@@ -46,6 +50,7 @@ struct EventBatch {
     x.clear();
     y.clear();
     p.clear();
+    time_floor = kNever;
   }
   void reserve(std::size_t n) {
     t.reserve(n);

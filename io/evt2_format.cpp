@@ -14,7 +14,7 @@ constexpr Micros kMaxEpoch = Micros{1} << 62;
 class Evt2Reader final : public FileReader {
  public:
   Evt2Reader(const std::string& path, const ReaderOptions& options)
-      : FileReader(path, options, Format::Evt2, SensorSize{}) {
+      : FileReader(path, options, Format::Evt2, SensorSize{}), markers_(options.time_markers) {
     const PropheseeHeader h = read_prophesee_header(file_);
     if (h.format != Format::Evt2) validator_.fail(byte_at(0), "not an EVT 2.0 file (header says " + h.encoding + ")");
     validator_.set_sensor(prophesee_sensor_size(h, options, path));
@@ -25,8 +25,9 @@ class Evt2Reader final : public FileReader {
     out.clear();
     std::uint32_t w = 0;
     std::uint64_t offset = 0;
-    // With events in hand, a live input that has nothing more now ends the batch.
-    while (out.size() < max_events && (out.empty() || words_->ready()) && words_->next(w, offset)) {
+    // With events (or a time) in hand, a live input that has nothing more now ends the batch.
+    while (out.size() < max_events && ((out.empty() && out.time_floor == kNever) || words_->ready()) &&
+           words_->next(w, offset)) {
       const unsigned type = w >> 28;
       switch (type) {
         case 0x0:
@@ -55,6 +56,12 @@ class Evt2Reader final : public FileReader {
           last_high_ = high;
           have_time_ = true;
           time_base_ = epoch_ + static_cast<Micros>(high << 6);
+          // The period's events are at time_base_ + 0..63 us.
+          if (markers_ && time_base_ > floor_) {
+            floor_ = time_base_;
+            validator_.passed_time(floor_);
+            out.time_floor = floor_;
+          }
           break;
         }
         case 0xA:  // EXT_TRIGGER
@@ -68,11 +75,13 @@ class Evt2Reader final : public FileReader {
         }
       }
     }
-    return !out.empty();
+    return !out.empty() || out.time_floor != kNever;
   }
 
  private:
   std::optional<RawWordStream<std::uint32_t>> words_;
+  const bool markers_;
+  Micros floor_ = kNever;
   bool have_time_ = false;
   std::uint64_t last_high_ = 0;
   Micros epoch_ = 0;

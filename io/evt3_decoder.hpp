@@ -19,8 +19,9 @@ namespace pltrack::io {
 class Evt3Decoder {
  public:
   // `where` turns a word's offset into an error position ("byte 4096").
-  Evt3Decoder(EventValidator& validator, std::function<std::string(std::uint64_t)> where)
-      : validator_(validator), where_(std::move(where)) {}
+  // `time_markers`: time words set the batch's time_floor (io/reader.hpp).
+  Evt3Decoder(EventValidator& validator, std::function<std::string(std::uint64_t)> where, bool time_markers = false)
+      : validator_(validator), where_(std::move(where)), markers_(time_markers) {}
 
   // A vector word's events not yet handed out (the batch was full).
   bool pending() const { return pending_mask_ != 0; }
@@ -89,6 +90,10 @@ class Evt3Decoder {
         }
         high_ = high;
         have_time_ = true;
+        // Only time high words say how far the stream has come: recorded
+        // streams step their time low words back (Prophesee gen4: 0x32B,
+        // then 0x320 before the next events), so a time low is no bound.
+        mark(epoch_ + static_cast<Micros>(std::uint64_t{high_} << 12), out);
         break;
       }
       case 0x7:  // CONTINUED_4
@@ -109,6 +114,14 @@ class Evt3Decoder {
 
   Micros t() const { return epoch_ + static_cast<Micros>((std::uint64_t{high_} << 12) | low_); }
 
+  // A time word: the stream is at `at` (with time_markers).
+  void mark(Micros at, EventBatch& out) {
+    if (!markers_ || at <= floor_) return;
+    floor_ = at;
+    validator_.passed_time(at);
+    out.time_floor = at;
+  }
+
   // Time and row known? Otherwise the n events are an error (or dropped).
   bool ready(std::uint64_t n, std::uint64_t offset) {
     if (have_time_ && have_y_) return true;
@@ -120,6 +133,8 @@ class Evt3Decoder {
 
   EventValidator& validator_;
   std::function<std::string(std::uint64_t)> where_;
+  const bool markers_;
+  Micros floor_ = kNever;
   bool have_time_ = false;
   bool have_y_ = false;
   bool have_base_ = false;

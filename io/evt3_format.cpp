@@ -11,7 +11,7 @@ namespace {
 class Evt3Reader final : public FileReader {
  public:
   Evt3Reader(const std::string& path, const ReaderOptions& options)
-      : FileReader(path, options, Format::Evt3, SensorSize{}), decoder_(validator_, byte_at) {
+      : FileReader(path, options, Format::Evt3, SensorSize{}), decoder_(validator_, byte_at, options.time_markers) {
     const PropheseeHeader h = read_prophesee_header(file_);
     if (h.format != Format::Evt3) validator_.fail(byte_at(0), "not an EVT 3.0 file (header says " + h.encoding + ")");
     validator_.set_sensor(prophesee_sensor_size(h, options, path));
@@ -23,11 +23,12 @@ class Evt3Reader final : public FileReader {
     if (decoder_.pending()) decoder_.drain(out, max_events);
     std::uint16_t w = 0;
     std::uint64_t offset = 0;
-    // With events in hand, a live input that has nothing more now ends the batch.
-    while (out.size() < max_events && (out.empty() || words_->ready()) && words_->next(w, offset)) {
+    // With events (or a time) in hand, a live input that has nothing more now ends the batch.
+    while (out.size() < max_events && ((out.empty() && out.time_floor == kNever) || words_->ready()) &&
+           words_->next(w, offset)) {
       decoder_.word(w, offset, out, max_events);
     }
-    return !out.empty();
+    return !out.empty() || out.time_floor != kNever;
   }
 
  private:

@@ -28,6 +28,14 @@ struct ReaderOptions {
   bool drop_invalid = false;
   // ROS bags: the topic to read (empty: the first event topic).
   std::string topic;
+  // EVT 2.0 / 3.0: time high words (EVT_TIME_HIGH: 64 us steps in EVT 2.0,
+  // 4096 us in EVT 3.0) say how far the stream's time has come, also while
+  // no events come (a still scene); with this set, a batch carries
+  // that time (EventBatch::time_floor, also in a batch without events) and
+  // the tracker runs the ticks up to it without waiting for the next event.
+  // An event earlier than such a time is then "going backwards". Off by
+  // default: trailing time words would add ticks at the end of a file.
+  bool time_markers = false;
 };
 
 struct ReadCounts {

@@ -70,6 +70,11 @@ class EventValidator {
   // accept() about any other event, and once more at its end; the result
   // is that of accept() on every event.
   Micros last_t() const { return have_last_ ? last_t_ : std::numeric_limits<Micros>::min(); }
+  // A time word (ReaderOptions::time_markers): the stream is at t;
+  // a later event before t goes backwards.
+  void passed_time(Micros t) {
+    if (!have_last_ || t > last_t_) passed(t);
+  }
   void passed(Micros t) {
     last_t_ = t;
     have_last_ = true;

@@ -76,6 +76,8 @@ std::string summary_json(const TrackOptions& o, std::string_view format, SensorS
       .add("ticks", c.ticks)
       .add("check_ticks", c.check_ticks);
   add_figures(j, tracker.backend().figures());
+  // Only when set (summaries without it keep their bytes): time words decided ticks too.
+  if (o.reader.time_markers) j.add("time_markers", true);
   j.raw("params", params_to_json(o.params));
   // Timing last: everything before it is deterministic.
   j.add("wall_s", f.wall_s).add("events_per_s", f.events_per_s, 1);

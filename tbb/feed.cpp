@@ -77,7 +77,7 @@ class Ahead {
       s->last = false;
       try {
         s->last = !reader_.next_batch(s->events, read_size_);
-        if (!s->last) backend_.filter_ahead(s->events, s->pass);
+        if (!s->last && !s->events.empty()) backend_.filter_ahead(s->events, s->pass);
       } catch (...) {
         s->error = std::current_exception();
       }
@@ -179,6 +179,8 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
     if (!s.events.empty()) {  // the tracker would not take the verdicts of an empty batch
       backend.use_verdicts(&s.pass);
       push(s.events);
+    } else if (s.events.time_floor != kNever) {
+      push(s.events);  // only a time (io::ReaderOptions::time_markers): the ticks up to it
     }
     return true;
   };

@@ -13,6 +13,14 @@ Tracker::Tracker(SensorSize sensor, const Params& params, std::unique_ptr<Backen
 }
 
 void Tracker::push(const EventBatch& events) {
+  push_events(events);
+  // Every later event is at or after the floor, so the ticks up to it would
+  // run before the next event anyway: running them now changes nothing but
+  // when their rows come out. Before the first event the grid has no anchor.
+  if (events.time_floor != kNever && core_.anchored()) core_.advance_to(events.time_floor);
+}
+
+void Tracker::push_events(const EventBatch& events) {
   if (events.empty()) return;
   backend_->prepare(events);
   std::size_t i = 0;

@@ -18,7 +18,9 @@ class Tracker {
   Tracker(SensorSize sensor, const Params& params, std::unique_ptr<Backend> backend, TrackerObserver* observer,
           std::size_t max_batch = kDefaultMicrobatch);
 
-  // Events must be in time order, also across calls, and inside the sensor.
+  // Events must be in time order, also across calls, and inside the sensor;
+  // no later event is earlier than a batch's time_floor (if it has one):
+  // the ticks up to the floor run now.
   void push(const EventBatch& events);
   // Events in their place in the stream that the tracker is not to see
   // (live overload): labelled Dropped, unfiltered, untracked. Time goes on:
@@ -31,6 +33,8 @@ class Tracker {
   const Backend& backend() const { return *backend_; }
 
  private:
+  void push_events(const EventBatch& events);
+
   TrackerCore core_;
   std::unique_ptr<Backend> backend_;
   std::size_t max_batch_;

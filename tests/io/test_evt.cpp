@@ -224,5 +224,87 @@ TEST(Evt3, DropInvalidCountsIncompleteEvents) {
   EXPECT_EQ(r.counts.dropped_incomplete, 1u + 12u + 4u);
 }
 
+// ---------------- time words (ReaderOptions::time_markers) ----------------
+
+// What a reader hands out: the events, and the latest time a time word gave.
+struct Marked {
+  std::vector<Event> events;
+  Micros floor = kNever;
+  std::size_t batches = 0, time_only = 0;
+};
+Marked read_marked(const std::string& path, bool markers) {
+  io::ReaderOptions o;
+  o.time_markers = markers;
+  auto r = io::open_events(path, o);
+  Marked m;
+  EventBatch b;
+  while (r->next_batch(b, 1 << 16)) {
+    ++m.batches;
+    if (b.empty()) ++m.time_only;
+    for (std::size_t i = 0; i < b.size(); ++i) m.events.push_back(b[i]);
+    if (b.time_floor != kNever) {
+      EXPECT_GE(b.time_floor, m.floor) << "a stream's time does not go back";
+      m.floor = b.time_floor;
+    }
+  }
+  return m;
+}
+
+TEST(TimeMarkers, Evt2TimeHighWordsGiveTheStreamsTime) {
+  TempDir d;
+  Evt2 f;
+  f.time_high(0).cd(10, 1, 2, 1).cd(20, 3, 4, 0);
+  for (std::uint64_t t = 64; t <= 6400; t += 64) f.time_high(t);  // a still scene: time words only
+  write_bytes(d.file("a.raw"), f.bytes);
+  const Marked on = read_marked(d.file("a.raw"), true);
+  ASSERT_EQ(on.events.size(), 2u);
+  EXPECT_EQ(on.floor, 6400);
+  const Marked off = read_marked(d.file("a.raw"), false);
+  EXPECT_EQ(off.events, on.events);
+  EXPECT_EQ(off.floor, kNever) << "without the option no batch carries a time";
+  EXPECT_EQ(off.time_only, 0u);
+}
+
+TEST(TimeMarkers, Evt3TimeWordsGiveTheStreamsTime) {
+  TempDir d;
+  Evt3 f;
+  // Time high words only (4096 us steps): time low words may step back.
+  f.time(5000).addr_y(3).addr_x(5, 1).time(9000).time_low(0x320).time_high(9000 >> 12);
+  write_bytes(d.file("a.raw"), f.bytes);
+  const Marked on = read_marked(d.file("a.raw"), true);
+  ASSERT_EQ(on.events.size(), 1u);
+  EXPECT_EQ(on.events[0], (Event{5000, 5, 3, 1}));
+  EXPECT_EQ(on.floor, 8192);
+  EXPECT_EQ(read_marked(d.file("a.raw"), false).floor, kNever);
+}
+
+// With time words deciding ticks, an event before the stream's time is
+// going backwards (it would come after ticks already run); without them the
+// same event is only compared with the event before it.
+TEST(TimeMarkers, AnEventBeforeTheStreamsTimeGoesBackwards) {
+  TempDir d;
+  Evt2 f;
+  f.time_high(0).cd(10, 1, 2, 1).time_high(6400).time_high(3200);
+  const std::size_t event_at = f.bytes.size();
+  f.cd(3210, 1, 2, 1);
+  write_bytes(d.file("a.raw"), f.bytes);
+  io::ReaderOptions on;
+  on.time_markers = true;
+  expect_read_error(d.file("a.raw"), {"goes backwards", at(event_at)}, on);
+  EXPECT_EQ(read_all(d.file("a.raw")).events.size(), 2u);
+  on.drop_invalid = true;
+  const ReadResult dropped = read_all(d.file("a.raw"), on);
+  EXPECT_EQ(dropped.events.size(), 1u);
+  EXPECT_EQ(dropped.counts.dropped_backwards, 1u);
+
+  Evt3 g;
+  g.time(9000).time_high(1).time_low(500).addr_y(3);  // 4596 us: before 8192
+  const std::size_t g_event_at = g.bytes.size();
+  g.addr_x(6, 0);
+  write_bytes(d.file("b.raw"), g.bytes);
+  on.drop_invalid = false;
+  expect_read_error(d.file("b.raw"), {"goes backwards", at(g_event_at)}, on);
+}
+
 }  // namespace
 }  // namespace pltrack::test

@@ -12,6 +12,7 @@
 #include "pipeline/backends.hpp"
 #include "tests/io/bag_writer.hpp"
 #include "tests/io/io_test_util.hpp"
+#include "tests/io/sample_files.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace pltrack::test {
@@ -358,6 +359,87 @@ TEST(Stdin, TracksToStdoutComeWhileInputStillArrives) {
   const long long sent = std::stoll(read_bytes(d.file("sent")));
   const long long first = std::stoll(read_bytes(d.file("first")));
   EXPECT_LT(first, sent) << "the first track row came only after the whole input";
+}
+
+// The latest tick time among the rows of a tracks CSV (-1: no rows).
+Micros last_row_time(const std::string& csv) {
+  Micros last = -1;
+  std::size_t at = csv.find('\n');
+  while (at != std::string::npos && at + 1 < csv.size()) {
+    last = std::max<Micros>(last, std::stoll(csv.substr(at + 1, csv.find(',', at + 1) - at - 1)));
+    at = csv.find('\n', at + 1);
+  }
+  return last;
+}
+
+// A still scene on a live camera: EVT 2.0 time words keep coming while no
+// events do. With --time-markers the ticks of that stretch are decided by
+// the time words, so their rows are out before the next event arrives;
+// without, they wait for it (spec: a tick runs before the first event past
+// it). With the option too, any arrival pattern gives the file run's bytes.
+TEST(Stdin, TimeWordsDecideTicksWhileNoEventsCome) {
+  TempDir d;
+  ASSERT_EQ(sh(d, "\"$P\" simulate powerline-flight --duration 2 --out " + q(d.file("flight.bin")) + " --quiet").rc, 0);
+  const ReadResult flight = read_all(d.file("flight.bin"));
+  constexpr Micros kStill = 1000000, kMoves = 1300000;  // no events in [1.0 s, 1.3 s)
+  sample::Evt2 a("% evt 2.0\n% geometry 346x260\n"), b("");
+  Micros high = -1, last_a = -1;
+  // Time-high words up to t's, one per 64 us step, as a camera sends them.
+  const auto time_to = [&](sample::Evt2& s, Micros t) {
+    const Micros target = t >> 6 << 6;
+    for (Micros h = high < 0 ? target : high + 64; h <= target; h += 64) s.time_high(static_cast<std::uint64_t>(h));
+    high = std::max(high, target);
+  };
+  for (const Event& e : flight.events) {
+    if (e.t >= kStill) break;
+    time_to(a, e.t);
+    a.cd(static_cast<std::uint64_t>(e.t), e.x, e.y, e.p);
+    last_a = e.t;
+  }
+  time_to(a, kMoves - 1);
+  for (const Event& e : flight.events) {
+    if (e.t < kMoves) continue;
+    time_to(b, e.t);
+    b.cd(static_cast<std::uint64_t>(e.t), e.x, e.y, e.p);
+  }
+  write_bytes(d.file("a.raw"), a.bytes);
+  write_bytes(d.file("b.raw"), b.bytes);
+  write_bytes(d.file("all.raw"), a.bytes + b.bytes);
+  for (const bool markers : {true, false}) {
+    SCOPED_TRACE(markers ? "--time-markers" : "ticks by events");
+    const std::string opts = std::string(" --quiet --backend reference") + (markers ? " --time-markers" : "");
+    const ShellRun file = sh(d, "\"$P\" track " + q(d.file("all.raw")) + " --tracks " + q(d.file("t1.csv")) + opts);
+    ASSERT_EQ(file.rc, 0) << file.err;
+    // The second part comes 3 s later; what the tracker wrote by then is kept.
+    const ShellRun live = sh(d, "{ cat " + q(d.file("a.raw")) + "; sleep 3; cp " + q(d.file("t2.csv")) + " " +
+                                    q(d.file("then.csv")) + "; cat " + q(d.file("b.raw")) + "; } | \"$P\" track - --tracks -" +
+                                    opts + " > " + q(d.file("t2.csv")));
+    ASSERT_EQ(live.rc, 0) << live.err;
+    EXPECT_EQ(read_bytes(d.file("t2.csv")), read_bytes(d.file("t1.csv")));
+    const Micros then = last_row_time(read_bytes(d.file("then.csv")));
+    ASSERT_GE(then, 0) << "rows came while the first part was tracked";
+    if (markers) {
+      EXPECT_GT(then, last_a) << "the still stretch's ticks came before its end";
+      EXPECT_LT(then, kMoves);
+    } else {
+      EXPECT_LE(then, last_a) << "a tick ran before an event past it";
+    }
+  }
+  // Any arrival pattern, every backend built in: the file run's bytes.
+  const ShellRun file = sh(d, "\"$P\" track " + q(d.file("all.raw")) + " --time-markers --quiet --tracks " +
+                                  q(d.file("t1.csv")) + " --labels " + q(d.file("l1.csv")));
+  ASSERT_EQ(file.rc, 0) << file.err;
+  std::uint32_t seed = 100;
+  for (const std::string& backend : BackendFactory::available()) {
+    SCOPED_TRACE(backend);
+    const int rc = pipe_in_pieces(std::string(PLTRACK_BINARY) + " track - --time-markers --quiet --backend " + backend +
+                                      " --tracks - --labels " + q(d.file("l2.csv")) + " > " + q(d.file("t2.csv")) +
+                                      " 2> " + q(d.file("err")),
+                                  a.bytes + b.bytes, seed++);
+    ASSERT_EQ(rc, 0) << read_bytes(d.file("err"));
+    EXPECT_EQ(read_bytes(d.file("t2.csv")), read_bytes(d.file("t1.csv")));
+    EXPECT_EQ(read_bytes(d.file("l2.csv")), read_bytes(d.file("l1.csv")));
+  }
 }
 
 }  // namespace
