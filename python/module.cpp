@@ -54,8 +54,26 @@ io::ReaderOptions reader_options(py::handle sensor, bool drop_invalid) {
 
 // params: None, a dict {name: value}, or the path of a parameter file (as
 // `--params`); then the keyword overrides (as `--set`).
-Params to_params(py::handle params, const py::kwargs& overrides) {
+// preset= (as --preset: the starting point), then params (a dict or a
+// parameter file), then the other keywords, as the CLI's --params and --set.
+Params to_params(py::handle params, const py::kwargs& keywords) {
   Params p;
+  py::dict overrides;
+  for (const auto& [key, value] : keywords) {
+    if (key.cast<std::string>() != "preset") {
+      overrides[key] = value;
+      continue;
+    }
+    try {
+      p = preset_params(value.cast<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    } catch (const py::cast_error&) {
+      std::string names;
+      for (const std::string& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
+      throw py::value_error("preset: expected a name (" + names + ")");
+    }
+  }
   if (py::isinstance<py::str>(params)) {
     const std::string path = params.cast<std::string>();
     std::ifstream in(path);

@@ -266,6 +266,24 @@ class Track(Tmp):
         with self.assertRaisesRegex(ValueError, "unknown parameter"):
             pltrack.track(self.stream, no_such_parameter=1)
 
+    def test_preset_as_in_the_cli(self):
+        cli("track", "--quiet", self.stream, "--preset", "robust", "--set", "line_reach_px=8",
+            "--tracks", self.file("t3.csv"), "--summary", self.file("s3.json"))
+        with open(self.file("t3.csv")) as f:
+            want = f.read()
+        with open(self.file("s3.json")) as f:
+            want_params = json.load(f)["params"]
+        r = pltrack.track(self.stream, preset="robust", line_reach_px=8)
+        self.assertEqual(r.summary["params"], want_params)
+        self.assertNotEqual(want_params, self.cli_summary["params"], "robust is not the paper preset")
+        self.assertEqual(csv_rows(r.tracks), want)
+        tracker = pltrack.Tracker(sensor=(self.cli_summary["width"], self.cli_summary["height"]), preset="robust",
+                                  line_reach_px=8)
+        rows = tracker.push(pltrack.read(self.stream))
+        self.assertEqual(csv_rows(np.concatenate([rows, tracker.finish().tracks])), want)
+        with self.assertRaisesRegex(ValueError, "robust"):
+            pltrack.track(self.stream, preset="fast")
+
     def test_bad_events_raise_input_error(self):
         ev = pltrack.read(self.stream)[:100].copy()
         ev["t"][50] = ev["t"][49] - 1
