@@ -9,6 +9,7 @@
 #include "core/batching.hpp"
 #include "io/file.hpp"
 #include "io/json.hpp"
+#include "pipeline/delay_histogram.hpp"
 #include "pipeline/params_json.hpp"
 #include "pipeline/recorder.hpp"
 #include "tracker/tracker.hpp"
@@ -116,13 +117,10 @@ class Tee final : public TrackerObserver {
 };
 
 // Median and 99th percentile (nearest rank) of the delays.
-void delay_figures(std::vector<double> d, TrackFigures& f) {
-  f.delay_chunks = d.size();
-  if (d.empty()) return;
-  std::sort(d.begin(), d.end());
-  const std::size_t h = d.size() / 2;
-  f.delay_median_s = d.size() % 2 ? d[h] : (d[h - 1] + d[h]) / 2.0;
-  f.delay_p99_s = d[(d.size() * 99 + 99) / 100 - 1];
+void delay_figures(const DelayHistogram& d, TrackFigures& f) {
+  f.delay_chunks = d.count();
+  f.delay_median_s = d.quantile(0.5);
+  f.delay_p99_s = d.quantile(0.99);
 }
 
 }  // namespace
@@ -159,7 +157,7 @@ struct TrackRun::State {
   void after_push() {
     recorder.flush_live();
     if (recorder.track_rows() != rows_before) {
-      delays.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count());
+      delays.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count());
     }
   }
 
@@ -174,7 +172,7 @@ struct TrackRun::State {
   std::chrono::steady_clock::time_point start;
   std::chrono::steady_clock::time_point arrived;  // of the chunk being tracked
   std::uint64_t rows_before = 0;
-  std::vector<double> delays;  // s, per chunk that produced rows
+  DelayHistogram delays;  // s, per chunk that produced rows
 
   // Live overload (options.max_lag_ms): whether a chunk just read comes too
   // far behind the stream. The stream's clock is estimated as
@@ -260,7 +258,7 @@ TrackFigures TrackRun::finish(std::string_view format, const io::ReadCounts& cou
   f.track_rows = s_->recorder.track_rows();
   f.first_t = s_->first_t;
   f.last_t = s_->last_t;
-  delay_figures(std::move(s_->delays), f);
+  delay_figures(s_->delays, f);
   f.shed_events = s_->shed_events;
   f.shed_batches = s_->shed_batches;
   f.summary_json = summary_json(s_->options, format, s_->sensor, counts, tracker, s_->recorder, f);

@@ -6,6 +6,7 @@ pltrack_add_test(test_apps
     test_progress.cpp
     test_plot.cpp
     test_batch.cpp
+    test_delay_histogram.cpp
   LIBS pltrack_pipeline PNG::PNG)
 # 50 kill -9 at random moments of track, convert, render and batch: outputs
 # old or complete, no temporary file left after the next run.
