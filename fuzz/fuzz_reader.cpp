@@ -3,7 +3,8 @@
 // open_evt2_reader, open_evt3_reader, open_aedat4_reader, open_rosbag_reader,
 // open_hdf5_reader, open_events).
 // Each input is written to a scratch file (the readers take paths) and read
-// to the end twice: strict, and with drop_invalid. Anything but a clean read
+// to the end three times: strict, with drop_invalid, and with time_markers
+// (EVT 2.0 / 3.0 time words as batch times). Anything but a clean read
 // or an io::InputError is a bug: another exception, a crash, a sanitizer
 // report, a hang, unbounded memory, or an event that breaks the reader
 // contract (outside the sensor, backwards in time, batch too big).
@@ -42,9 +43,10 @@ const std::string& scratch_path() {
   std::abort();
 }
 
-void read_all(const std::string& path, bool drop, std::size_t batch) {
+void read_all(const std::string& path, bool drop, bool markers, std::size_t batch) {
   pltrack::io::ReaderOptions o;
   o.drop_invalid = drop;
+  o.time_markers = markers;
   try {
     auto r = pltrack::io::PLTRACK_FUZZ_READER(path, o);
     const pltrack::SensorSize s = r->sensor();
@@ -53,12 +55,19 @@ void read_all(const std::string& path, bool drop, std::size_t batch) {
     bool have_last = false;
     pltrack::Micros last = 0;
     while (r->next_batch(b, batch)) {
-      if (b.size() > batch || b.empty()) contract("batch size");
+      if (b.size() > batch || (b.empty() && b.time_floor == pltrack::kNever)) contract("batch size");
+      if (!markers && b.time_floor != pltrack::kNever) contract("a batch time without time_markers");
       for (std::size_t i = 0; i < b.size(); ++i) {
         if (b.x[i] >= s.width || b.y[i] >= s.height) contract("event outside the sensor");
         if (b.p[i] > 1) contract("polarity not 0/1");
         if (have_last && b.t[i] < last) contract("time going backwards");
         last = b.t[i];
+        have_last = true;
+      }
+      // No later event before a batch's time (the tracker has run its ticks).
+      if (b.time_floor != pltrack::kNever) {
+        if (have_last && b.time_floor < last && b.t.empty()) contract("batch time going backwards");
+        if (!have_last || b.time_floor > last) last = b.time_floor;
         have_last = true;
       }
     }
@@ -78,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   const std::size_t batch = 1 + size % 13;  // small, varying: exercises resumption mid-vector / mid-packet
-  read_all(path, false, batch);
-  read_all(path, true, batch);
+  read_all(path, false, false, batch);
+  read_all(path, true, false, batch);
+  read_all(path, false, true, batch);
   return 0;
 }
