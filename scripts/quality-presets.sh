@@ -11,6 +11,9 @@
 #   SEEDS=3 SCENARIOS="reversal rope-yaw" JOBS=2 scripts/quality-presets.sh --print
 #   PRESETS=robust scripts/quality-presets.sh --print && scripts/quality-presets.sh --table
 #                                         # re-runs one preset, then tabulates both
+#   SCENARIOS="hover hover+cable_width_px=9" scripts/quality-presets.sh --print
+#                                         # a variant: the scenario's parameters
+#                                         # after "+" (simulate --set each)
 #   FIRST_SEED=11 MARK=quality-held-out scripts/quality-presets.sh
 #                                         # seeds 11-20 (never used for choosing a
 #                                         # parameter) into the "quality-held-out" table
@@ -26,7 +29,8 @@ MARK=${MARK:-quality-presets}  # the table goes between "<!-- $MARK:begin -->" a
 seeds() { seq "$FIRST_SEED" $((FIRST_SEED + SEEDS - 1)); }
 JOBS=${JOBS:-2}
 PRESETS=${PRESETS:-paper robust}
-SCENARIOS=${SCENARIOS:-powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn}
+SCENARIOS=${SCENARIOS:-powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn
+  hover hover+cable_width_px=2 hover+cable_width_px=5 hover+cable_width_px=9 hover+texture_rows=0.5}
 PRINT_ONLY=0
 TABLE_ONLY=0
 [ "${1:-}" = "--print" ] && PRINT_ONLY=1
@@ -38,8 +42,12 @@ export PLTRACK OUT PRESETS
 # One (scenario, seed): simulate, track with every preset (power-line flight
 # also without hibernation), evaluate.
 one() {
-  local s=$1 seed=$2 b="$OUT/$1.$2"
-  "$PLTRACK" simulate "$s" --seed "$seed" --out "$b.bin" --truth "$b.truth.csv" --quiet
+  local s=$1 seed=$2 b="$OUT/$1.$2" sets=()
+  local IFS=+
+  read -r -a parts <<<"$s"
+  unset IFS
+  for kv in "${parts[@]:1}"; do sets+=(--set "$kv"); done
+  "$PLTRACK" simulate "${parts[0]}" "${sets[@]}" --seed "$seed" --out "$b.bin" --truth "$b.truth.csv" --quiet
   for p in $PRESETS; do
     "$PLTRACK" track "$b.bin" --preset "$p" --tracks "$b.$p.csv" --quiet
     "$PLTRACK" evaluate --tracks "$b.$p.csv" --truth "$b.truth.csv" > "$b.$p.json"
@@ -79,7 +87,8 @@ ratio() {
 
 table() {
   echo "Every scenario at its defaults, seeds $FIRST_SEED-$((FIRST_SEED + SEEDS - 1)), reference backend; each cell: mean over the"
-  echo "seeds (worst seed). IDs / line: distinct IDs per true line (on \`reversal\`: per edge);"
+  echo "seeds (worst seed). IDs / line: distinct IDs per true line (on \`reversal\`: per edge;"
+  echo "on \`hover\`: per edge of a cable 4 px wide or more, per cable of a thinner one);"
   echo "life: mean lifetime of all IDs; ratio (powerline-flight): mean lifetime with / without"
   echo "hibernation."
   echo

@@ -16,7 +16,7 @@ PLTRACK=${PLTRACK:-build/pltrack}
 OUT=${OUT:-out/quality}
 SEED=${SEED:-1}
 PRESET=${PRESET:-paper}  # --preset of every track run
-SCENARIOS="powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn"
+SCENARIOS="powerline-flight rope-yaw parallel-pass texture-clutter dense-64 reversal fast-turn hover"
 PRINT_ONLY=0
 [ "${1:-}" = "--print" ] && PRINT_ONLY=1
 [ -x "$PLTRACK" ] || { echo "quality-table: $PLTRACK not found (run scripts/build.sh or set PLTRACK)" >&2; exit 1; }

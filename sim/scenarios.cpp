@@ -243,11 +243,11 @@ void build_parallel(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   }
 }
 
-// ---- texture-clutter
-void declare_texture(SimParams& p) {
-  declare_lines(p, 2, 70, 10, 1.0, 2.0, 0.5);
-  declare_moves(p, 80, 60, 0.0, 2);
-  p.declare("texture_rows", 0.55, "fraction of the image (from the bottom) that shows textured ground");
+// Textured ground (trees, fields) in the lower `texture_rows` of the image,
+// moving with the camera at its own parallax: declared and built alike by
+// every scenario that shows it.
+void declare_ground(SimParams& p, double rows) {
+  p.declare("texture_rows", rows, "fraction of the image (from the bottom) that shows textured ground");
   p.declare("texture_contrast", 0.3, "standard deviation of the ground texture, log units");
   p.declare("texture_feature_px", 16, "feature size of the ground texture, px");
   p.declare("texture_strokes", 1500, "dark strokes (twigs, edges) in the 1024 x 1024 px ground texture");
@@ -255,9 +255,7 @@ void declare_texture(SimParams& p) {
   p.declare("texture_parallax", 0.5, "parallax of the ground (smaller: farther than the lines)");
   p.declare("texture_offset", -0.7, "ground brightness relative to the sky, log units");
 }
-void build_texture(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed) {
-  const Vec2 axis = add_parallel_lines(s, p, rng);
-  apply_moves(s, plan_moves(move_plan(p), rng), axis);
+void add_ground(Scenario& s, const SimParams& p, std::uint64_t seed) {
   TextureSpec ts;
   ts.contrast = p.get("texture_contrast");
   ts.feature_px = p.get("texture_feature_px");
@@ -268,10 +266,23 @@ void build_texture(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed
   require(ts.contrast >= 0 && ts.feature_px >= 2 && ts.strokes >= 0, "texture_contrast >= 0, feature >= 2, strokes >= 0");
   require(ts.stroke_contrast >= 0 && ts.stroke_contrast < 1, "0 <= stroke_contrast < 1");
   require(p.get("texture_parallax") > 0, "texture_parallax > 0");
+  if (rows == 0) return;  // sky only
   s.scene.background.texture = std::make_shared<Texture>(ts, seed);
   s.scene.background.texture_parallax = p.get("texture_parallax");
   s.scene.background.texture_row = static_cast<int>(std::lround(s.scene.sensor.height * (1.0 - rows)));
   s.scene.background.texture_offset = p.get("texture_offset");
+}
+
+// ---- texture-clutter
+void declare_texture(SimParams& p) {
+  declare_lines(p, 2, 70, 10, 1.0, 2.0, 0.5);
+  declare_moves(p, 80, 60, 0.0, 2);
+  declare_ground(p, 0.55);
+}
+void build_texture(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed) {
+  const Vec2 axis = add_parallel_lines(s, p, rng);
+  apply_moves(s, plan_moves(move_plan(p), rng), axis);
+  add_ground(s, p, seed);
 }
 
 // ---- dense-64
@@ -357,6 +368,102 @@ void build_fast_turn(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t) {
   }
 }
 
+// ---- hover
+// The paper's closed loop: the drone holds a cable near the image centre and
+// oscillates across it. Each swing draws its own amplitude and frequency;
+// each extreme is a sharp reversal (the speed flips within 2 * turn_ms) or
+// a smooth one (the speed falls to 0 along a cubic, like a sine).
+void declare_hover(SimParams& p) {
+  p.declare("cables", 3, "number of cables (parallel, around the image centre)");
+  p.declare("spacing_px", 45, "distance between neighbouring cables, px");
+  p.declare("angle_deg", 15, "image angle of the cables, deg");
+  p.declare("cable_width_px", 0, "width of every cable, px (two edges this far apart); 0: a mix, the cables' "
+                                 "widths spread evenly over 1.5-9 px");
+  p.declare("contrast", 0.5, "fraction of the sky's light a cable blocks");
+  p.declare("parallax_spread", 0.05, "parallax difference between neighbouring cables");
+  p.declare("amplitude_min_px", 10, "smallest swing amplitude from the centre, px");
+  p.declare("amplitude_max_px", 60, "largest swing amplitude from the centre, px");
+  p.declare("frequency_min_hz", 0.3, "slowest oscillation, Hz (each swing is half a period)");
+  p.declare("frequency_max_hz", 3, "fastest oscillation, Hz");
+  p.declare("sharp_fraction", 0.5, "fraction of the reversals that are sharp (the rest are smooth)");
+  p.declare("turn_ms", 10, "half the duration of a sharp reversal, ms");
+  p.declare("edge_truth_min_px", 4, "a cable at least this wide has one true line per edge (at -+ width / 2); "
+                                    "a thinner one is one true line (its edges lie within the match gate)");
+  declare_ground(p, 0.0);
+}
+Curve hover_wave(const SimParams& p, Rng& rng) {
+  const double amin = p.get("amplitude_min_px"), amax = p.get("amplitude_max_px");
+  const double fmin = p.get("frequency_min_hz"), fmax = p.get("frequency_max_hz");
+  const double sharp = p.get("sharp_fraction"), turn = p.get("turn_ms") * 1e-3, duration = p.get("duration_s");
+  require(amin > 0 && amax >= amin, "0 < amplitude_min_px <= amplitude_max_px");
+  require(fmin > 0 && fmax >= fmin, "0 < frequency_min_hz <= frequency_max_hz");
+  require(sharp >= 0 && sharp <= 1 && turn > 0, "0 <= sharp_fraction <= 1, turn_ms > 0");
+  // The extremes first (time, offset, sharp), alternating sides from -a0
+  // at rest at t = 0, then the keys: a sharp extreme passes at the lower
+  // of its two swings' mean speeds, so that no swing overshoots its ends
+  // (a cubic with end slopes within its mean slope is monotone).
+  struct Extreme {
+    double t, offset;
+    bool sharp;
+  };
+  std::vector<Extreme> ext{{0.0, -rng.uniform(amin, amax), false}};
+  while (ext.back().t <= duration + 1.0 / fmin) {
+    const Extreme& last = ext.back();
+    const double half_period = 0.5 / rng.uniform(fmin, fmax);
+    const double offset = (last.offset < 0 ? 1 : -1) * rng.uniform(amin, amax);
+    ext.push_back({last.t + half_period, offset, rng.uniform(0, 1) < sharp});
+  }
+  Curve c;
+  c.add(0, ext[0].offset, 0);
+  for (std::size_t k = 1; k + 1 < ext.size(); ++k) {
+    const Extreme& e = ext[k];
+    if (!e.sharp) {
+      c.add(e.t, e.offset, 0);
+      continue;
+    }
+    const double v = std::min(std::fabs(e.offset - ext[k - 1].offset) / (e.t - ext[k - 1].t),
+                              std::fabs(ext[k + 1].offset - e.offset) / (ext[k + 1].t - e.t));
+    const double side = e.offset > 0 ? 1 : -1, a = std::fabs(e.offset);
+    // At speed v into the extreme and out of it, within 2 h (the peak of
+    // that cubic is at a); h shortened so that the turn stays a small part
+    // of the swing.
+    const double h = std::min(turn, 0.2 * a / v);
+    c.add(e.t - h, side * (a - v * h / 2), side * v);
+    c.add(e.t + h, side * (a - v * h / 2), -side * v);
+  }
+  return c;
+}
+void build_hover(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed) {
+  const int n = p.get_int("cables");
+  require(n >= 1 && n <= 100, "1 <= cables <= 100");
+  const double width = p.get("cable_width_px"), contrast = p.get("contrast");
+  require(width >= 0 && width <= 50, "0 <= cable_width_px <= 50");
+  require(contrast >= 0 && contrast < 1, "0 <= contrast < 1");
+  require(p.get("edge_truth_min_px") > 0, "edge_truth_min_px > 0");
+  const double angle = p.get("angle_deg") * kDeg;
+  const Vec2 normal{-std::sin(angle), std::cos(angle)};
+  for (int i = 0; i < n; ++i) {
+    const double k = i - (n - 1) / 2.0;
+    LineSpec l;
+    l.point = s.scene.centre() + normal * (k * p.get("spacing_px"));
+    l.angle = angle;
+    l.width_px = width > 0 ? width : (n == 1 ? 5.0 : 1.5 + 7.5 * i / (n - 1));
+    l.contrast = contrast;
+    l.parallax = 1.0 + k * p.get("parallax_spread");
+    require(l.parallax > 0, "parallax_spread small enough that every parallax is > 0");
+    s.scene.lines.push_back(l);
+  }
+  const Curve wave = hover_wave(p, rng);
+  s.scene.motion.tx = Curve();
+  s.scene.motion.ty = Curve();
+  for (const auto& k : wave.keys()) {
+    s.scene.motion.tx.add(k.t, normal.x * k.value, normal.x * k.slope);
+    s.scene.motion.ty.add(k.t, normal.y * k.value, normal.y * k.slope);
+  }
+  s.edge_truth_min_px = p.get("edge_truth_min_px");
+  add_ground(s, p, seed);
+}
+
 // A scenario: its own parameters (after the common ones) and what it adds to
 // the common scene: lines, and the camera-motion curves it drives (the
 // others stay still). `build` draws from the scene random stream in a fixed
@@ -383,6 +490,8 @@ const std::vector<Entry>& entries() {
        20, declare_reversal, build_reversal},
       {{"fast-turn", "3 lines under a camera roll that reverses sharply (60 deg/s) plus a 1 Hz sway"}, 20,
        declare_fast_turn, build_fast_turn},
+      {{"hover", "3 cables 1.5-9 px wide held near the centre, oscillating across (10-60 px, 0.3-3 Hz), sharp and smooth reversals"},
+       20, declare_hover, build_hover},
   };
   return e;
 }

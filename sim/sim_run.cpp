@@ -44,7 +44,8 @@ SimRunResult simulate_files(const SimRunOptions& o) {
   r.stats = simulate(s.scene, s.sensor, o.seed, s.duration_us, sink);
   writer->finish();
   if (!o.truth_path.empty()) {
-    r.truth_rows = write_truth_csv(s.scene, s.duration_us, s.truth_interval_us, s.visible_min_px, o.truth_path);
+    r.truth_rows = write_truth_csv(s.scene, s.duration_us, s.truth_interval_us, s.visible_min_px, o.truth_path,
+                                  s.edge_truth_min_px);
   }
 
   io::JsonObject p;

@@ -30,11 +30,26 @@ std::optional<Segment> visible_part(const ImageLine& l, SensorSize sensor) {
   return Segment{l.p + l.d * s0, l.p + l.d * s1};
 }
 
-TruthRow truth_row(const Scene& scene, std::size_t line, Micros t, double visible_min_px) {
-  const ImageLine l = scene.line_at(line, static_cast<double>(t) * 1e-6);
+std::vector<TruthTarget> truth_targets(const Scene& scene, double edge_min_width_px) {
+  std::vector<TruthTarget> out;
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    if (scene.lines[i].width_px >= edge_min_width_px) {
+      out.push_back({i, -1});
+      out.push_back({i, +1});
+    } else {
+      out.push_back({i, 0});
+    }
+  }
+  return out;
+}
+
+TruthRow truth_row(const Scene& scene, const TruthTarget& target, int id, Micros t, double visible_min_px) {
+  const std::size_t line = target.line;
+  ImageLine l = scene.line_at(line, static_cast<double>(t) * 1e-6);
+  l.p = l.p + l.n * (target.edge * scene.lines[line].width_px / 2);
   TruthRow r;
   r.t = t;
-  r.line = static_cast<int>(line);
+  r.line = id;
   r.theta = fold_angle(std::atan2(l.d.y, l.d.x));
   if (const auto seg = visible_part(l, scene.sensor)) {
     const Vec2 m = (seg->a + seg->b) * 0.5;
@@ -59,14 +74,22 @@ void append_truth_csv(std::string& out, const TruthRow& r) {
 }
 
 std::uint64_t write_truth_csv(const Scene& scene, Micros duration_us, Micros interval_us, double visible_min_px,
-                              const std::string& path) {
+                              const std::string& path, double edge_min_width_px) {
   if (interval_us < 1) throw std::invalid_argument("truth interval must be >= 1 us");
+  const bool edges = std::isfinite(edge_min_width_px);
+  const std::vector<TruthTarget> targets = truth_targets(scene, edge_min_width_px);
   io::AtomicOutputFile f(path);
-  std::string buf = kTruthCsvHeader;
+  std::string buf = edges ? kTruthCsvEdgeHeader : kTruthCsvHeader;
   std::uint64_t rows = 0;
   for (Micros t = 0; t <= duration_us; t += interval_us) {
-    for (std::size_t i = 0; i < scene.lines.size(); ++i) {
-      append_truth_csv(buf, truth_row(scene, i, t, visible_min_px));
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      append_truth_csv(buf, truth_row(scene, targets[i], static_cast<int>(i), t, visible_min_px));
+      if (edges) {
+        buf.pop_back();  // the row's newline
+        char extra[48];
+        const int n = std::snprintf(extra, sizeof extra, ",%zu,%d\n", targets[i].line, targets[i].edge);
+        buf.append(extra, static_cast<std::size_t>(n));
+      }
       ++rows;
     }
     if (buf.size() >= (1 << 20)) {

@@ -92,6 +92,7 @@ std::vector<Case> cases() {
       {"sim-dense-64", "", "dense-64", 2, {}, true},
       {"sim-reversal", "", "reversal", 4, {}, true},
       {"sim-fast-turn", "", "fast-turn", 3, {}, true},
+      {"sim-hover", "", "hover", 3, {}, true},
       {"robust-apriltag", "davis346_apriltag.txt", "", 0, {}, true, "robust"},
       {"robust-sim-powerline-flight", "", "powerline-flight", 10, {}, true, "robust"},
       {"robust-sim-rope-yaw", "", "rope-yaw", 4, {}, true, "robust"},
@@ -100,6 +101,7 @@ std::vector<Case> cases() {
       {"robust-sim-dense-64", "", "dense-64", 2, {}, true, "robust"},
       {"robust-sim-reversal", "", "reversal", 4, {}, true, "robust"},
       {"robust-sim-fast-turn", "", "fast-turn", 3, {}, true, "robust"},
+      {"robust-sim-hover", "", "hover", 3, {}, true, "robust"},
   };
 }
 

@@ -29,7 +29,8 @@ TEST(SimulateCli, ListsScenariosAndRejectsBadArguments) {
   TempDir tmp;
   const auto list = run_cli("simulate --list", tmp);
   ASSERT_EQ(list.code, 0);
-  for (const char* s : {"powerline-flight", "rope-yaw", "parallel-pass", "texture-clutter", "dense-64", "reversal", "fast-turn"}) {
+  for (const char* s :
+       {"powerline-flight", "rope-yaw", "parallel-pass", "texture-clutter", "dense-64", "reversal", "fast-turn", "hover"}) {
     EXPECT_NE(list.out.find(s), std::string::npos) << s;
   }
   const std::string out = " --out " + shell_quote(tmp.file("x.bin"));

@@ -318,5 +318,77 @@ TEST(Scenarios, ReversalFlipsTheSpeedWithinTwentyMillisecondsAndStaysInFrame) {
   EXPECT_LT(reversals, 65);
 }
 
+TEST(Scenarios, HoverSwingsAcrossTheCablesWithSharpAndSmoothReversals) {
+  const SimParams p = scenario_params("hover");
+  const Scenario s = build_scenario("hover", p, SensorSize{}, 4);
+  ASSERT_EQ(s.scene.lines.size(), 3u);
+  EXPECT_NEAR(s.scene.lines[0].width_px, 1.5, 1e-9);  // the default mix
+  EXPECT_NEAR(s.scene.lines[2].width_px, 9.0, 1e-9);
+  EXPECT_EQ(s.edge_truth_min_px, 4.0);
+  // The middle cable's offset from the image centre, across it.
+  auto across = [&](double t) { return -s.scene.line_at(1, t).distance(s.scene.centre()); };
+  struct Extreme {
+    double t, offset, still_ms;  // still_ms: how long the speed stays under 20 % of the swing's mean around it
+  };
+  std::vector<Extreme> ext;
+  double prev_v = 0;
+  for (int us = 100; us < 20'000'000; us += 100) {
+    const double t = us * 1e-6;
+    const double v = (across(t + 5e-5) - across(t - 5e-5)) / 1e-4;
+    ASSERT_LT(std::fabs(across(t)), 61.0) << "beyond the largest amplitude at " << t;
+    if (prev_v != 0 && (v > 0) != (prev_v > 0)) ext.push_back({t, across(t), 0});
+    prev_v = v;
+  }
+  ASSERT_GT(ext.size(), 10u);
+  int sharp = 0, smooth = 0;
+  for (std::size_t i = 1; i + 1 < ext.size(); ++i) {
+    const double half = ext[i].t - ext[i - 1].t;
+    EXPECT_GT(half, 0.5 / 3.0 * 0.9) << "faster than 3 Hz before " << ext[i].t;
+    EXPECT_LT(half, 0.5 / 0.3 * 1.1) << "slower than 0.3 Hz before " << ext[i].t;
+    EXPECT_GT(std::fabs(ext[i].offset), 9.0) << ext[i].t;
+    const double mean = std::fabs(ext[i].offset - ext[i - 1].offset) / half;
+    double slow_ms = 0;
+    for (double dt = -0.1; dt <= 0.1; dt += 1e-4) {
+      const double t = ext[i].t + dt;
+      if (std::fabs((across(t + 5e-5) - across(t - 5e-5)) / 1e-4) < 0.2 * mean) slow_ms += 0.1;
+    }
+    // Sharp: the speed falls and comes back within the 20 ms turn; smooth:
+    // a cubic extreme spends 7 % of a half period (11 ms at 3 Hz) or more below 20 %.
+    (slow_ms <= 8.0 ? sharp : smooth) += 1;
+  }
+  EXPECT_GE(sharp, 3);
+  EXPECT_GE(smooth, 3);
+}
+
+TEST(Scenarios, HoverCableEdgesFireOppositePolarities) {
+  // One 8 px cable: while it moves one way, the edge ahead (dark coming
+  // in) fires OFF and the edge behind fires ON; both flip at a reversal.
+  SimParams p = scenario_params("hover");
+  p.set("cables", 1);
+  p.set("cable_width_px", 8);
+  p.set("noise_rate", 0);
+  p.set("hot_pixels", 0);
+  p.set("sharp_fraction", 1);
+  const Scenario s = build_scenario("hover", p, SensorSize{}, 3);
+  CollectSink sink;
+  simulate(s.scene, s.sensor, 3, 2'000'000, sink);
+  ASSERT_GT(sink.events.size(), 5000u);
+  std::size_t agree = 0, against = 0;
+  for (const Event& e : sink.events) {
+    const double t = static_cast<double>(e.t) * 1e-6;
+    const ImageLine l = s.scene.line_at(0, t);
+    const double v = (s.scene.line_at(0, t + 1e-4).distance(l.p) - s.scene.line_at(0, t - 1e-4).distance(l.p)) / 2e-4;
+    const double d = l.distance({static_cast<double>(e.x), static_cast<double>(e.y)});
+    if (std::fabs(v) < 20 || std::fabs(std::fabs(d) - 4.0) > 2.0) continue;  // near an edge, moving
+    // The line moves along +n when it is closer now from the -n side than
+    // a moment ago; the edge on the side it moves to is ahead.
+    const bool ahead = (d > 0) == (v < 0);
+    const bool expected_on = !ahead;
+    (e.p == (expected_on ? 1 : 0) ? agree : against) += 1;
+  }
+  ASSERT_GT(agree + against, 2000u);
+  EXPECT_GT(static_cast<double>(agree) / static_cast<double>(agree + against), 0.9);
+}
+
 }  // namespace
 }  // namespace pltrack::sim

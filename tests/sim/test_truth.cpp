@@ -6,6 +6,7 @@
 #include "sim/evaluate.hpp"
 #include "sim/truth.hpp"
 #include "sim_support.hpp"
+#include "tests/support/cli.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace pltrack::sim {
@@ -78,6 +79,40 @@ TEST(Truth, CsvHasEveryLineAtEveryIntervalAndReadsBack) {
   EXPECT_NEAR(rows[200].x, 10 + 40 * 0.1, 1e-3);  // the line moved 4 px in 0.1 s
   EXPECT_NEAR(rows[201].x, 30 + 40 * 0.1, 1e-3);
   EXPECT_NEAR(rows[200].length, 48.0, 1e-3);
+}
+
+TEST(Truth, AWideLineIsTwoTrueLinesItsEdges) {
+  // A cable 8 px wide fires on its two edges, 8 px apart; one 2 px wide is
+  // one line to the tracker. With edge truth from 4 px on, the CSV has the
+  // wide one's edges (at -+ 4 px along the normal) and the thin one whole.
+  pltrack::test::TempDir tmp;
+  Scene s = test::moving_line(40, 0.5, 8.0);  // vertical at x = 10 + 40 t: normal (-1, 0)
+  s.lines.push_back(s.lines[0]);
+  s.lines[1].point.x += 30;
+  s.lines[1].width_px = 2.0;
+  const auto targets = truth_targets(s, 4.0);
+  ASSERT_EQ(targets.size(), 3u);
+  EXPECT_EQ(targets[0].line, 0u);
+  EXPECT_EQ(targets[0].edge, -1);
+  EXPECT_EQ(targets[1].edge, +1);
+  EXPECT_EQ(targets[2].line, 1u);
+  EXPECT_EQ(targets[2].edge, 0);
+  const std::string path = tmp.file("truth.csv");
+  EXPECT_EQ(write_truth_csv(s, 100000, 1000, 20, path, 4.0), 101u * 3u);
+  const std::string text = pltrack::test::read_file(path);
+  EXPECT_EQ(text.rfind(kTruthCsvEdgeHeader, 0), 0u);
+  EXPECT_NE(text.find("\n100000,1,"), std::string::npos);
+  const auto rows = read_truth_csv(path);  // the cable and edge columns are extra
+  ASSERT_EQ(rows.size(), 303u);
+  const double centre = 10 + 40 * 0.1;
+  EXPECT_EQ(rows[300].line, 0);
+  EXPECT_NEAR(std::fabs(rows[300].x - centre), 4.0, 1e-3);
+  EXPECT_NEAR(std::fabs(rows[301].x - centre), 4.0, 1e-3);
+  EXPECT_NEAR(rows[300].x + rows[301].x, 2 * centre, 1e-3);  // one on each side
+  EXPECT_NEAR(rows[302].x, centre + 30, 1e-3);
+  // Without edge truth the file is as before: one row per line, no extra columns.
+  EXPECT_EQ(write_truth_csv(s, 100000, 1000, 20, path), 101u * 2u);
+  EXPECT_EQ(pltrack::test::read_file(path).rfind(kTruthCsvHeader, 0), 0u);
 }
 
 }  // namespace
