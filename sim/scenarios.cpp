@@ -388,7 +388,7 @@ void declare_hover(SimParams& p) {
   p.declare("sharp_fraction", 0.5, "fraction of the reversals that are sharp (the rest are smooth)");
   p.declare("turn_ms", 10, "half the duration of a sharp reversal, ms");
   p.declare("edge_truth_min_px", 4, "a cable at least this wide has one true line per edge (at -+ width / 2); "
-                                    "a thinner one is one true line (its edges lie within the match gate)");
+                                    "a thinner one is one true line (the tracker sees its edges as one line)");
   declare_ground(p, 0.0);
 }
 Curve hover_wave(const SimParams& p, Rng& rng) {
