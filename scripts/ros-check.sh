@@ -38,8 +38,16 @@ for p in ros/pltrack_msgs ros/pltrack_ros ros/event_msgs/dvs_msgs ros/event_msgs
   ln -sfn "$root/$p" "$ws/src/$(basename "$p")"
 done
 ln -sfn /usr/share/catkin/cmake/toplevel.cmake "$ws/src/CMakeLists.txt"
+# The node builds against the installed library and headers, whose copies
+# keep their source times: a new install may not look newer to make. So
+# the workspace is rebuilt whenever the install's contents changed.
+stamp=$(find "$prefix/lib" "$prefix/include" -type f -exec sha1sum {} + | sort | sha1sum | cut -c1-40)
+if [ "$(cat "$ws/.prefix-stamp" 2>/dev/null)" != "$stamp" ]; then
+  rm -rf "$ws/build" "$ws/devel"
+fi
 (cd "$ws" && catkin_make -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$ws/build.log" 2>&1) ||
   { tail -40 "$ws/build.log" >&2; echo "ros-check: the catkin workspace did not build" >&2; exit 1; }
+echo "$stamp" >"$ws/.prefix-stamp"
 # shellcheck disable=SC1091
 set +u; source "$ws/devel/setup.bash"; set -u
 bin=$ws/devel/lib/pltrack_ros
