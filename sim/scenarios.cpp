@@ -89,28 +89,37 @@ Scenario common(const SimParams& p, SensorSize sensor) {
   return s;
 }
 
-// Near-parallel lines across the whole frame, spread along the normal of
-// the mean direction; returns that normal (the axis of camera moves).
-Vec2 add_parallel_lines(Scenario& s, const SimParams& p, Rng& rng) {
-  const int n = p.get_int("lines");
-  require(n >= 1 && n <= 1000, "1 <= lines <= 1000");
-  const double width = p.get("width_px"), contrast = p.get("contrast");
-  require(width > 0, "width_px > 0");
-  require(contrast >= 0 && contrast < 1, "0 <= contrast < 1");
-  const double angle = p.get("angle_deg") * kDeg;
+// n lines across the whole frame, `spacing_px` apart along the normal of
+// `angle` around the image centre, neighbours `spread` (rad) apart in angle
+// and `parallax_spread` in parallax; line i gets width(i). Returns that
+// normal (the axis of camera moves).
+template <class Width>
+Vec2 place_lines(Scenario& s, const SimParams& p, int n, double angle, double spread, double contrast, Width width) {
   const Vec2 normal{-std::sin(angle), std::cos(angle)};
   for (int i = 0; i < n; ++i) {
     const double k = i - (n - 1) / 2.0;
     LineSpec l;
     l.point = s.scene.centre() + normal * (k * p.get("spacing_px"));
-    l.angle = angle + k * p.get("angle_spread_deg") * kDeg;
-    l.width_px = width * rng.uniform(0.85, 1.15);
+    l.angle = angle + k * spread;
+    l.width_px = width(i);
     l.contrast = contrast;
     l.parallax = 1.0 + k * p.get("parallax_spread");
     require(l.parallax > 0, "parallax_spread small enough that every parallax is > 0");
     s.scene.lines.push_back(l);
   }
   return normal;
+}
+
+// Near-parallel lines (declare_lines' parameters); each width varies by
+// up to +-15 %.
+Vec2 add_parallel_lines(Scenario& s, const SimParams& p, Rng& rng) {
+  const int n = p.get_int("lines");
+  require(n >= 1 && n <= 1000, "1 <= lines <= 1000");
+  const double width = p.get("width_px"), contrast = p.get("contrast");
+  require(width > 0, "width_px > 0");
+  require(contrast >= 0 && contrast < 1, "0 <= contrast < 1");
+  return place_lines(s, p, n, p.get("angle_deg") * kDeg, p.get("angle_spread_deg") * kDeg, contrast,
+                     [&](int) { return width * rng.uniform(0.85, 1.15); });
 }
 
 MovePlan move_plan(const SimParams& p) {
@@ -440,19 +449,9 @@ void build_hover(Scenario& s, const SimParams& p, Rng& rng, std::uint64_t seed) 
   require(width >= 0 && width <= 50, "0 <= cable_width_px <= 50");
   require(contrast >= 0 && contrast < 1, "0 <= contrast < 1");
   require(p.get("edge_truth_min_px") > 0, "edge_truth_min_px > 0");
-  const double angle = p.get("angle_deg") * kDeg;
-  const Vec2 normal{-std::sin(angle), std::cos(angle)};
-  for (int i = 0; i < n; ++i) {
-    const double k = i - (n - 1) / 2.0;
-    LineSpec l;
-    l.point = s.scene.centre() + normal * (k * p.get("spacing_px"));
-    l.angle = angle;
-    l.width_px = width > 0 ? width : (n == 1 ? 5.0 : 1.5 + 7.5 * i / (n - 1));
-    l.contrast = contrast;
-    l.parallax = 1.0 + k * p.get("parallax_spread");
-    require(l.parallax > 0, "parallax_spread small enough that every parallax is > 0");
-    s.scene.lines.push_back(l);
-  }
+  const Vec2 normal = place_lines(s, p, n, p.get("angle_deg") * kDeg, 0.0, contrast, [&](int i) {
+    return width > 0 ? width : (n == 1 ? 5.0 : 1.5 + 7.5 * i / (n - 1));
+  });
   const Curve wave = hover_wave(p, rng);
   s.scene.motion.tx = Curve();
   s.scene.motion.ty = Curve();
