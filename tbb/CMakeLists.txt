@@ -7,5 +7,5 @@ add_library(pltrack_tbb
   feed.cpp
 )
 target_include_directories(pltrack_tbb PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_tbb PUBLIC pltrack_tracker TBB::tbb)
+target_link_libraries(pltrack_tbb PUBLIC pltrack_tracker pltrack_reference TBB::tbb)
 target_compile_definitions(pltrack_tbb PUBLIC PLTRACK_HAVE_TBB)

@@ -228,6 +228,10 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
 }
 
 void TbbBackend::feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) {
+  if (serial_) {  // one thread: nothing to pipeline with
+    Backend::feed(source, read_size, track);
+    return;
+  }
   feed_pipelined(source, *this, read_size, track);
 }
 

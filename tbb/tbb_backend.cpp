@@ -72,7 +72,9 @@ TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions
   fresh_.clusters.resize(grid_.cells());
   fresh_.listed.assign(grid_.cells(), 0);
   if (options_.chunk == 0) throw std::invalid_argument("TbbBackend: chunk must be >= 1");
-  if (threads_ >= options_.tile_filter_min_threads) {
+  if (threads_ == 1) {
+    serial_.emplace(sensor, params_);
+  } else if (threads_ >= options_.tile_filter_min_threads) {
     tiles_.emplace(sensor, params, options.tile_px);
   } else {
     sae_.emplace(sensor, params);
@@ -82,6 +84,7 @@ TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions
 TbbBackend::~TbbBackend() = default;
 
 void TbbBackend::prepare(const EventBatch& events) {
+  if (serial_) return;  // the reference filters per microbatch
   if (ahead_ != nullptr) {
     if (ahead_->size() != events.size()) throw std::logic_error("TbbBackend: verdicts filtered ahead for another batch");
     pass_ = ahead_;
@@ -397,6 +400,10 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
 
 void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   if (begin >= end) return;
+  if (serial_) {
+    serial_->process(ev, begin, end, core);
+    return;
+  }
   if (pass_ == nullptr || pass_->size() != ev.size()) throw std::logic_error("TbbBackend: process() before prepare()");
   sync_grid(core, ev.t[begin]);
   if (!grid_.covers(ev.t[begin]) || !grid_.covers(ev.t[end - 1])) {
@@ -455,6 +462,7 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
 std::vector<BackendFigure> TbbBackend::figures() const {
   // Only figures that do not depend on the schedule.
   return {{"tbb_threads", static_cast<std::int64_t>(threads_)},
+          {"tbb_path", std::string(serial_ ? "reference" : "parallel")},
           {"tbb_filter_tiles", static_cast<std::int64_t>(tiles_ ? tiles_->tiles() : 0)},
           {"tbb_grid_builds", counters_.grid_builds},
           {"tbb_match_chunks", counters_.match_chunks},

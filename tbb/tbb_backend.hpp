@@ -7,6 +7,9 @@
 // commits the events in stream order and completes each verdict with the
 // objects created after the grid was built; the ticks' per-line work runs
 // on the arena through parallel_loop(). Results never depend on the schedule.
+// With one thread nothing can run beside the commit: the backend runs the
+// reference's path (ReferenceBackend) on the calling thread, so that it is
+// never slower than the reference (the same bytes either way).
 #pragma once
 
 #include <oneapi/tbb/global_control.h>
@@ -22,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/reference_backend.hpp"
 #include "tbb/match_grid.hpp"
 #include "tbb/tile_filter.hpp"
 #include "tracker/backend.hpp"
@@ -117,7 +121,7 @@ class TbbBackend final : public Backend {
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
   std::vector<BackendFigure> figures() const override;
   // The ticks' per-line work runs on the arena too (parallel_for, isolated).
-  ParallelLoop* parallel_loop() override { return &loop_; }
+  ParallelLoop* parallel_loop() override { return serial_ ? nullptr : &loop_; }
   // Decoding and filtering run ahead of the tracking (tbb/feed.hpp).
   void feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) override;
 
@@ -204,6 +208,7 @@ class TbbBackend final : public Backend {
   // worker pool must grow to fill the arena.
   std::optional<oneapi::tbb::global_control> pool_;
   oneapi::tbb::task_arena arena_;
+  std::optional<ReferenceBackend> serial_;  // one thread: the reference's path
   std::optional<TileFilter> tiles_;  // with tile_filter_min_threads or more
   std::optional<SaeFilter> sae_;     // else
   Loop loop_{*this};

@@ -17,7 +17,9 @@ namespace pltrack {
 namespace {
 
 TEST(TbbLoop, EveryIndexOnceWithDistinctSlots) {
-  for (const int threads : {1, 2, 3, 8}) {
+  // One thread runs the reference's path: no loop, the ticks on the calling thread.
+  EXPECT_EQ(TbbBackend(SensorSize{64, 48}, Params{}, TbbOptions{.threads = 1}).parallel_loop(), nullptr);
+  for (const int threads : {2, 3, 8}) {
     auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads});
     ParallelLoop& loop = *backend->parallel_loop();
     ASSERT_EQ(loop.slots(), threads);
@@ -42,7 +44,7 @@ TEST(TbbLoop, EveryIndexOnceWithDistinctSlots) {
 }
 
 TEST(TbbLoop, ABodysExceptionReachesTheCaller) {
-  for (const int threads : {1, 2, 3}) {
+  for (const int threads : {2, 3}) {
     auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads});
     ParallelLoop& loop = *backend->parallel_loop();
     EXPECT_THROW(loop.run(100,
