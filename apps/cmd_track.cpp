@@ -105,6 +105,11 @@ TrackOptions take_track_options(Args& args, bool resolve_auto) {
     if (o.backend_options.opencl_compute_units < 1) throw UsageError("--opencl-compute-units must be >= 1");
     if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-compute-units applies to --backend opencl only");
   }
+  if (auto m = args.value("--opencl-start")) {
+    if (*m != "async" && *m != "wait") throw UsageError("--opencl-start must be async or wait, not \"" + *m + "\"");
+    if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-start applies to --backend opencl only");
+    o.backend_options.opencl_async_start = *m == "async";
+  }
   o.relative_time = args.flag("--relative-time");
   return o;
 }

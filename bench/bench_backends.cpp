@@ -234,6 +234,7 @@ int main(int argc, char** argv) {
   }
   for (const std::string& be : BackendFactory::available()) {
     BackendOptions plain;
+    plain.opencl_async_start = false;  // in memory: the device path itself, every repetition
     if (be == "opencl") plain.opencl_compute_units = compute_units;
     ctx.variants.push_back({be, be, plain});
     if (be != "opencl") continue;

@@ -20,6 +20,7 @@ add_library(pltrack_opencl
   kernel_sources.cpp
   program_cache.cpp
   runtime.cpp
+  runtime_start.cpp
   records.cpp
   filter_stage.cpp
   match_stage.cpp
@@ -27,6 +28,6 @@ add_library(pltrack_opencl
   ${PLTRACK_EMBEDDED_KERNELS}
 )
 target_include_directories(pltrack_opencl PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_opencl PUBLIC pltrack_tracker pltrack_reference OpenCL::OpenCL)
+target_link_libraries(pltrack_opencl PUBLIC pltrack_tracker pltrack_reference OpenCL::OpenCL Threads::Threads)
 # Users of the library know the backend is built in.
 target_compile_definitions(pltrack_opencl PUBLIC PLTRACK_HAVE_OPENCL=1)

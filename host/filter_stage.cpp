@@ -339,4 +339,41 @@ std::vector<Micros> FilterStage::read_surfaces() {
   return out;
 }
 
+void FilterStage::load_surfaces(const Surface& sae, Micros latest) {
+  const std::size_t plane = plane_;
+  if (sae.size().width != sensor_.width || sae.size().height != sensor_.height) {
+    throw std::invalid_argument("OpenCL filter: surfaces of another sensor size");
+  }
+  if (layout_.kernels == FilterKernels::Serial) {
+    // Relative to a base at the latest event: every cell is at or before it,
+    // every later event within [base, base + 2^30) until the next rebase.
+    std::vector<cl_int> rel(keys_);
+    for (int p = 0; p < 2; ++p) {
+      const Micros* cells = sae.plane(p);
+      for (std::size_t k = 0; k < plane; ++k) {
+        const Micros v = cells[k];
+        rel[p * plane + k] = v == kNever || v < latest - kAgeLimit ? static_cast<cl_int>(kOld)
+                                                                   : static_cast<cl_int>(v - latest);
+      }
+    }
+    queue_.enqueueWriteBuffer(sae32_, CL_TRUE, 0, rel.size() * sizeof(cl_int), rel.data());
+    base32_ = latest;
+    based_ = true;
+    return;
+  }
+  std::vector<Micros> cells(keys_);
+  std::copy(sae.plane(0), sae.plane(0) + plane, cells.begin());
+  std::copy(sae.plane(1), sae.plane(1) + plane, cells.begin() + static_cast<std::ptrdiff_t>(plane));
+  queue_.enqueueWriteBuffer(sae_, CL_TRUE, 0, cells.size() * sizeof(Micros), cells.data());
+  if (layout_.kernels == FilterKernels::Tiles) {
+    // Each tile's halo copy as pl_tile_capture leaves it after a piece.
+    Profiler setup;
+    const cl_uint width = static_cast<cl_uint>(sensor_.width), height = static_cast<cl_uint>(sensor_.height);
+    const cl_int sh = ts_log2_, r = params_.radius, tw = tw_, th = th_;
+    tile_capture_.set_args(width, height, plane_, sae_, sh, r, tw, th, scratch_);
+    launch(queue_, tile_capture_, tiles_, Stage::Filter, setup);
+  }
+  queue_.finish();
+}
+
 }  // namespace pltrack::opencl

@@ -51,6 +51,14 @@ class FilterStage {
   // that) read as kNever.
   std::vector<Micros> read_surfaces();
 
+  // Makes the surfaces `sae` (blocking), before the first batch: the
+  // device takes over the filter from the host's SaeFilter mid-stream.
+  // `latest` is the stream's last event so far (no later event is before
+  // it; no cell is after it). Cells more than 2^30 us older than it read
+  // as never (every age the filter compares is below that, or the serial
+  // kernels are not used).
+  void load_surfaces(const Surface& sae, Micros latest);
+
  private:
   // Exclusive prefix sum of in[0, n) into out (may be in); `levels` holds the upper levels.
   void scan(const cl::Buffer& in, const cl::Buffer& out, std::uint32_t n, std::vector<DeviceBuffer>& levels,

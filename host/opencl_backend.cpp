@@ -34,23 +34,69 @@ int size_bucket(std::size_t n) {
 
 }  // namespace
 
+OpenClBackend::DeviceStages::DeviceStages(const Runtime& rt, SensorSize sensor, const Params& params,
+                                          const FilterLayout& layout)
+    : queue(rt.context(), rt.device(), CL_QUEUE_PROFILING_ENABLE),
+      match_queue(rt.context(), rt.device(), CL_QUEUE_PROFILING_ENABLE),
+      filter(rt, queue, sensor, FilterParams::from(params), layout),
+      match(rt, match_queue) {}
+
 OpenClBackend::OpenClBackend(std::shared_ptr<const Runtime> runtime, SensorSize sensor, const Params& params,
                              const OpenClOptions& options)
-    : runtime_(std::move(runtime)),
-      sensor_(sensor),
-      params_(params),
-      options_(options),
-      match_min_(resolve_match_min(options.match_min_events, runtime_->device())),
-      queue_(runtime_->context(), runtime_->device(), CL_QUEUE_PROFILING_ENABLE),
-      match_queue_(runtime_->context(), runtime_->device(), CL_QUEUE_PROFILING_ENABLE),
-      filter_(*runtime_, queue_, sensor, FilterParams::from(params),
-              options.filter_layout ? *options.filter_layout : default_filter_layout(runtime_->device())),
-      match_(*runtime_, match_queue_),
-      index_(sensor) {
+    : OpenClBackend(std::make_shared<RuntimeStart>(std::move(runtime)), sensor, params,
+                    [&] {
+                      OpenClOptions o = options;
+                      o.device_from_batch = 0;
+                      o.wait_for_device = true;
+                      return o;
+                    }()) {}
+
+OpenClBackend::OpenClBackend(std::shared_ptr<RuntimeStart> start, SensorSize sensor, const Params& params,
+                             const OpenClOptions& options)
+    : start_(std::move(start)), sensor_(sensor), params_(params), options_(options), index_(sensor) {
   params_.validate();
+  if (options_.device_from_batch == 0 && (options_.wait_for_device || start_->ready())) {
+    take_over();  // up already (or to be waited for): the device from the first event
+  } else {
+    host_filter_.emplace(sensor, params_);
+  }
+}
+
+OpenClBackend::~OpenClBackend() = default;
+
+// The device takes over at an input batch boundary: the filter's surfaces
+// go up as the host's filter left them; matching needs nothing (the
+// snapshot is built from the core at the next kernel-matched microbatch).
+void OpenClBackend::take_over() {
+  const auto wait = Clock::now();
+  runtime_ = start_->get();  // throws what stopped the runtime
+  startup_wait_s_ += seconds_since(wait);
+  match_min_ = resolve_match_min(options_.match_min_events, runtime_->device());
+  FilterLayout layout = options_.filter_layout ? *options_.filter_layout : default_filter_layout(runtime_->device());
+  if (options_.filter_kernels) layout.kernels = *options_.filter_kernels;
+  try {
+    dev_ = std::make_unique<DeviceStages>(*runtime_, sensor_, params_, layout);
+    if (host_filter_ && host_latest_ != kNever) dev_->filter.load_surfaces(host_filter_->surface(), host_latest_);
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe(e, "OpenCL start-up"));
+  }
+  host_filter_.reset();
+}
+
+void OpenClBackend::finish() {
+  if (runtime_) return;
+  const auto wait = Clock::now();
+  runtime_ = start_->get();  // the stream ended on the host: the runtime's error, if any, is still the run's
+  startup_wait_s_ += seconds_since(wait);
 }
 
 void OpenClBackend::prepare(const EventBatch& events) {
+  if (!dev_ && batches_ >= options_.device_from_batch && (options_.wait_for_device || start_->ready())) take_over();
+  ++batches_;
+  if (!dev_) {
+    ++counters_.host_start_batches;
+    return;
+  }
   // Every command of the previous batch completed (its verdicts were all
   // read back and its launches waited for): book their device times.
   prof_.harvest();
@@ -58,7 +104,7 @@ void OpenClBackend::prepare(const EventBatch& events) {
     // The first piece a quarter: the host waits for it before it can start,
     // and commits it while the device filters the second.
     const std::size_t piece = std::max<std::size_t>(1, options_.filter_piece);
-    filter_.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 4));
+    dev_->filter.enqueue(events, batch_, prof_, piece, std::max<std::size_t>(1, piece / 4));
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL filter"));
   }
@@ -120,7 +166,7 @@ void OpenClBackend::sync_snapshot(const TrackerCore& core) {
     grid_dirty_ = true;
   }
   host_snapshot_s_ += seconds_since(start);
-  match_.upload(line_recs_, lines_on_device_, cluster_recs_, clusters_on_device_, prof_);
+  dev_->match.upload(line_recs_, lines_on_device_, cluster_recs_, clusters_on_device_, prof_);
   lines_on_device_ = line_recs_.size();
   clusters_on_device_ = cluster_recs_.size();
 }
@@ -129,12 +175,25 @@ void OpenClBackend::rebuild_grid() {
   const auto start = Clock::now();
   build_grid(line_cells_, cluster_cells_, sensor_, grid_);
   host_snapshot_s_ += seconds_since(start);
-  match_.upload_grid(grid_, prof_);
+  dev_->match.upload_grid(grid_, prof_);
   grid_dirty_ = false;
+}
+
+// Before the device takes over: what the reference backend does.
+void OpenClBackend::track_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
+  host_passed_.resize(end - begin);
+  for (std::size_t i = begin; i < end; ++i) host_passed_[i - begin] = host_filter_->process(ev[i]);
+  host_latest_ = ev.t[end - 1];
+  index_.commit(ev, begin, end, host_passed_.data(), core, index_matches_);
+  counters_.host_start_events += end - begin;
 }
 
 void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   if (begin >= end) return;
+  if (!dev_) {
+    track_on_host(ev, begin, end, core);
+    return;
+  }
   wait_filter(end);
   const auto start = Clock::now();
   std::size_t passed = 0;
@@ -181,7 +240,7 @@ void OpenClBackend::match_with_kernel(const EventBatch& ev, std::size_t begin, s
       if (p.end > begin && p.begin < end) piece_events_.push_back(p.written);
     }
     const auto wait = Clock::now();
-    match_.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_, Stage::Match, &piece_events_);
+    dev_->match.run(batch_, begin, end - begin, nullptr, anchor_, range, main_out_, prof_, Stage::Match, &piece_events_);
     host_wait_s_ += seconds_since(wait);
     ++counters_.match_launches;
   } catch (const cl::Error& e) {
@@ -274,7 +333,7 @@ void OpenClBackend::resolve_new_objects(const TrackerCore& core, const EventBatc
   delta_clusters_ = static_cast<int>(clusters_on_device_);
   const MatchRange range{main_lines_, delta_lines_, main_clusters_, delta_clusters_, false};
   const auto wait = Clock::now();
-  match_.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta, &piece_events_);
+  dev_->match.run(batch_, 0, 0, &delta_list_, anchor_, range, delta_out_, prof_, Stage::Delta, &piece_events_);
   host_wait_s_ += seconds_since(wait);
   delta_cursor_ = 0;
   line_pending_ = line_boxes_.size();
@@ -314,6 +373,7 @@ MatchVerdict OpenClBackend::verdict(const TrackerCore& core, const Event& e, std
 OpenClTiming OpenClBackend::timing() const {
   prof_.harvest();  // the last batch's commands (all completed: their results were waited for)
   OpenClTiming t;
+  t.startup_wait_s = startup_wait_s_;
   t.filter_kernel_s = prof_.seconds(Stage::Filter);
   t.match_kernel_s = prof_.seconds(Stage::Match) + prof_.seconds(Stage::Delta);
   t.delta_kernel_s = prof_.seconds(Stage::Delta);
@@ -328,12 +388,21 @@ OpenClTiming OpenClBackend::timing() const {
 std::vector<BackendFigure> OpenClBackend::figures() const {
   const OpenClCounters& c = counters_;
   const OpenClTiming t = timing();
-  return {
-      {"opencl_device", runtime_->device_name()},
-      {"opencl_device_index", static_cast<std::int64_t>(runtime_->device_index())},
-      {"opencl_compute_units", static_cast<std::int64_t>(runtime_->compute_units())},
-      {"kernel_sources", std::string(runtime_->sources_origin())},
-      {"kernel_cache", std::string(runtime_->cache_status())},
+  std::vector<BackendFigure> f;
+  if (runtime_) {  // up (finish() waits for it)
+    f = {
+        {"opencl_device", runtime_->device_name()},
+        {"opencl_device_index", static_cast<std::int64_t>(runtime_->device_index())},
+        {"opencl_compute_units", static_cast<std::int64_t>(runtime_->compute_units())},
+        {"kernel_sources", std::string(runtime_->sources_origin())},
+        {"kernel_cache", std::string(runtime_->cache_status())},
+        {"time_build_s", runtime_->build_seconds()},
+    };
+  }
+  const std::vector<BackendFigure> rest = {
+      {"host_start_batches", c.host_start_batches},
+      {"host_start_events", c.host_start_events},
+      {"time_startup_wait_s", t.startup_wait_s},
       {"host_confirmations", c.host_confirmations},
       {"host_confirmation_tests", c.host_confirmation_tests},
       {"kernel_list_overflows", c.list_overflows},
@@ -350,8 +419,7 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
       {"match_launches", c.match_launches},
       {"delta_launches", c.delta_launches},
       {"snapshot_epochs", c.snapshot_epochs},
-      {"records_uploaded", static_cast<std::uint64_t>(match_.records_uploaded())},
-      {"time_build_s", runtime_->build_seconds()},
+      {"records_uploaded", static_cast<std::uint64_t>(dev_ ? dev_->match.records_uploaded() : 0)},
       {"time_filter_kernel_s", t.filter_kernel_s},
       {"time_match_kernel_s", t.match_kernel_s},
       {"time_delta_kernel_s", t.delta_kernel_s},
@@ -361,6 +429,8 @@ std::vector<BackendFigure> OpenClBackend::figures() const {
       {"time_host_wait_s", t.host_wait_s},
       {"time_host_match_s", t.host_match_s},
   };
+  f.insert(f.end(), rest.begin(), rest.end());
+  return f;
 }
 
 }  // namespace pltrack::opencl

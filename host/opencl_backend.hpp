@@ -1,7 +1,11 @@
 // The OpenCL backend: the filter for a whole input batch and the distance
 // tests of each microbatch run as kernels; the host applies their verdicts to
 // TrackerCore in stream order. Output is byte-identical to the reference
-// backend (docs/opencl.md explains why).
+// backend (docs/opencl.md explains why). Made with a RuntimeStart that is
+// not up yet, it tracks on the host with the reference's code (SaeFilter,
+// MatchIndex) until the runtime is up, then hands over to the device at an
+// input batch boundary, the filter's surfaces uploaded: the verdicts are the
+// same either way, so the bytes do not depend on when that happens.
 #pragma once
 
 #include <cstdint>
@@ -14,8 +18,10 @@
 #include "host/filter_stage.hpp"
 #include "host/match_stage.hpp"
 #include "host/runtime.hpp"
+#include "host/runtime_start.hpp"
 #include "reference/match_index.hpp"
 #include "tracker/backend.hpp"
+#include "tracker/sae_filter.hpp"
 
 namespace pltrack::opencl {
 
@@ -41,15 +47,25 @@ struct OpenClOptions {
   std::size_t filter_piece = 8192;
   // Which filter kernels, and their tiles (empty: default_filter_layout of the device).
   std::optional<FilterLayout> filter_layout;
+  std::optional<FilterKernels> filter_kernels;  // overrides the layout's kernels
   // Objects created inside a microbatch: when the events left in it can hit
   // (by a conservative box) at most this many times the new objects not yet
   // covered by a kernel result, the host tests those few; otherwise a delta
   // kernel launch tests the events that can hit any new object.
   std::size_t host_hits_max = 4;
   bool use_grid = true;  // main launches test only the objects of the event's grid cell
+  // Start-up (the RuntimeStart constructor): the device takes over at the
+  // first input batch, from batch `device_from_batch` on, at which the
+  // runtime is up; the batches before run on the host. wait_for_device: at
+  // batch device_from_batch, wait for the runtime (a hand-over point that
+  // does not depend on timing: tests).
+  std::size_t device_from_batch = 0;
+  bool wait_for_device = false;
 };
 
 struct OpenClCounters {
+  std::uint64_t host_start_batches = 0;      // input batches tracked on the host while the runtime came up
+  std::uint64_t host_start_events = 0;       // their events
   std::uint64_t filter_batches = 0;
   std::uint64_t filter_pieces = 0;           // filter launches (pieces of read chunks)
   std::uint64_t host_matched_microbatches = 0; // microbatches below match_min_events, matched on the host
@@ -66,6 +82,7 @@ struct OpenClCounters {
 };
 
 struct OpenClTiming {
+  double startup_wait_s = 0;   // host time blocked waiting for the runtime (hand-over or end of stream)
   double filter_kernel_s = 0;  // device time of the filter kernels (profiling events)
   double match_kernel_s = 0;   // device time of the match kernels (main and delta)
   double delta_kernel_s = 0;   // of which delta launches (objects created inside a microbatch)
@@ -88,26 +105,42 @@ struct MicrobatchCosts {
 
 class OpenClBackend final : public Backend {
  public:
+  // On the device from the first event.
   OpenClBackend(std::shared_ptr<const Runtime> runtime, SensorSize sensor, const Params& params,
                 const OpenClOptions& options = {});
+  // On the host until `start` is up (OpenClOptions::device_from_batch).
+  OpenClBackend(std::shared_ptr<RuntimeStart> start, SensorSize sensor, const Params& params,
+                const OpenClOptions& options = {});
+  ~OpenClBackend() override;
 
   std::string name() const override { return "opencl"; }
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
+  void finish() override;
   std::vector<BackendFigure> figures() const override;
 
   const OpenClCounters& counters() const { return counters_; }
   const MicrobatchCosts& microbatch_costs() const { return costs_; }
   std::size_t match_min_events() const { return match_min_; }
   OpenClTiming timing() const;
-  const Runtime& runtime() const { return *runtime_; }
+  bool on_device() const { return dev_ != nullptr; }
 
  private:
+  // What runs on the device: made when it takes over.
+  struct DeviceStages {
+    DeviceStages(const Runtime& rt, SensorSize sensor, const Params& params, const FilterLayout& layout);
+    cl::CommandQueue queue;        // filter pieces, in order
+    cl::CommandQueue match_queue;  // match launches: they need only the pieces of their microbatch
+    FilterStage filter;
+    MatchStage match;
+  };
   struct IndexedBox {
     Box box;
     int index;
   };
 
+  void take_over();
+  void track_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
   void wait_filter(std::size_t end);
   void match_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
   void match_with_kernel(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
@@ -118,15 +151,18 @@ class OpenClBackend final : public Backend {
   void resolve_new_objects(const TrackerCore& core, const EventBatch& ev, std::size_t i, std::size_t end);
   MatchVerdict verdict(const TrackerCore& core, const Event& e, std::size_t k_main, std::size_t i);
 
-  std::shared_ptr<const Runtime> runtime_;
+  std::shared_ptr<RuntimeStart> start_;
+  std::shared_ptr<const Runtime> runtime_;  // once up
   SensorSize sensor_;
   Params params_;
   OpenClOptions options_;
-  std::size_t match_min_;  // options_.match_min_events resolved for the device
-  cl::CommandQueue queue_;        // filter pieces, in order
-  cl::CommandQueue match_queue_;  // match launches: they need only the pieces of their microbatch
-  FilterStage filter_;
-  MatchStage match_;
+  std::size_t match_min_ = OpenClOptions::kNeverKernel;  // options_.match_min_events resolved for the device
+  std::unique_ptr<DeviceStages> dev_;
+  // Until the device takes over: the reference's filter, and the latest event it saw.
+  std::optional<SaeFilter> host_filter_;
+  Micros host_latest_ = kNever;
+  std::vector<std::uint8_t> host_passed_;
+  std::size_t batches_ = 0;  // input batches prepared
   DeviceBatch batch_;
   mutable Profiler prof_;  // harvested when the device is idle (prepare, timing)
   std::vector<cl::Event> piece_events_;  // the filter pieces the current microbatch's launches read
@@ -164,7 +200,7 @@ class OpenClBackend final : public Backend {
 
   OpenClCounters counters_;
   MicrobatchCosts costs_;
-  double host_commit_s_ = 0, host_snapshot_s_ = 0, host_wait_s_ = 0, host_match_s_ = 0;
+  double host_commit_s_ = 0, host_snapshot_s_ = 0, host_wait_s_ = 0, host_match_s_ = 0, startup_wait_s_ = 0;
 };
 
 }  // namespace pltrack::opencl

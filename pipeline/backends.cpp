@@ -9,6 +9,7 @@
 #ifdef PLTRACK_HAVE_OPENCL
 #include "host/device_list.hpp"
 #include "host/opencl_backend.hpp"
+#include "host/runtime_start.hpp"
 #endif
 #ifdef PLTRACK_HAVE_TBB
 #include "tbb/tbb_backend.hpp"
@@ -79,24 +80,24 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& requested, Sens
 #endif
 #ifdef PLTRACK_HAVE_OPENCL
   if (name == "opencl") {
-    if (!opencl_runtime_) {
+    if (!opencl_start_) {
       opencl::RuntimeOptions ro;
       ro.device = options_.device;
       ro.kernels_dir = options_.kernels_dir;
       ro.compute_units = options_.opencl_compute_units;
-      opencl_runtime_ = opencl::make_runtime(ro);
+      opencl_start_ = std::make_shared<opencl::RuntimeStart>(ro);
     }
     opencl::OpenClOptions oo;
     if (options_.opencl_match_min >= 0) oo.match_min_events = static_cast<std::size_t>(options_.opencl_match_min);
     if (options_.opencl_filter_piece > 0) oo.filter_piece = options_.opencl_filter_piece;
     if (options_.opencl_filter_kernels >= 0) {
-      opencl::FilterLayout layout = opencl::default_filter_layout(opencl_runtime_->device());
-      layout.kernels = options_.opencl_filter_kernels == 0   ? opencl::FilterKernels::Events
-                       : options_.opencl_filter_kernels == 1 ? opencl::FilterKernels::Tiles
-                                                             : opencl::FilterKernels::Serial;
-      oo.filter_layout = layout;
+      oo.filter_kernels = options_.opencl_filter_kernels == 0   ? opencl::FilterKernels::Events
+                          : options_.opencl_filter_kernels == 1 ? opencl::FilterKernels::Tiles
+                                                                : opencl::FilterKernels::Serial;
     }
-    return std::make_unique<opencl::OpenClBackend>(opencl_runtime_, sensor, params, oo);
+    // Blocking: the runtime's errors come from here, before any event.
+    if (!options_.opencl_async_start) return std::make_unique<opencl::OpenClBackend>(opencl_start_->get(), sensor, params, oo);
+    return std::make_unique<opencl::OpenClBackend>(opencl_start_, sensor, params, oo);
   }
 #endif
   std::string list;

@@ -14,7 +14,7 @@
 namespace pltrack {
 
 namespace opencl {
-class Runtime;
+class RuntimeStart;
 }
 
 struct BackendOptions {
@@ -28,6 +28,9 @@ struct BackendOptions {
   std::size_t opencl_filter_piece = 0;  // OpenCL: events per filter launch (0: the default)
   int opencl_compute_units = 0;         // OpenCL: a sub-device of N compute units (0: the device's default)
   int opencl_filter_kernels = -1;       // OpenCL: 0 per event, 1 per tile, 2 serial (-1: the device's default)
+  // OpenCL: the runtime comes up on another thread while the first batches
+  // are tracked on the host (the same bytes); false: make() waits for it.
+  bool opencl_async_start = true;
 };
 
 class BackendFactory {
@@ -50,7 +53,7 @@ class BackendFactory {
 
  private:
   BackendOptions options_;
-  std::shared_ptr<const opencl::Runtime> opencl_runtime_;
+  std::shared_ptr<opencl::RuntimeStart> opencl_start_;  // shared by the opencl backends it makes
 };
 
 }  // namespace pltrack

@@ -33,6 +33,10 @@ class Backend {
   // A microbatch: events [begin, end) of the batch last given to prepare(),
   // all earlier than core.next_tick(), with every tick before them run.
   virtual void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) = 0;
+  // The end of the stream, before the last ticks: a backend finishes what
+  // it started (the OpenCL runtime coming up on another thread) and throws
+  // what went wrong there.
+  virtual void finish() {}
   // Backend-specific figures for the summary, in the order to report them.
   virtual std::vector<BackendFigure> figures() const { return {}; }
   // Where the tracker core runs the per-line parts of its ticks

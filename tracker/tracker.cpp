@@ -43,6 +43,9 @@ void Tracker::shed(const EventBatch& events) {
   core_.advance_to(events.t.back());
 }
 
-void Tracker::finish() { core_.finish(); }
+void Tracker::finish() {
+  backend_->finish();
+  core_.finish();
+}
 
 }  // namespace pltrack

@@ -28,7 +28,9 @@ std::map<std::string, std::string> expect_identical_file(const std::string& inpu
                                                          const Params& params = {},
                                                          const BackendOptions& backend_options = {}) {
   const test::TrackedFile ref = test::track_file(input, "reference", batch, tmp, params, {}, true);
-  const test::TrackedFile ocl = test::track_file(input, "opencl", batch, tmp, params, backend_options, true);
+  BackendOptions device = backend_options;
+  device.opencl_async_start = false;  // the device from the first event (tests/opencl/test_start.cpp: the hand-over)
+  const test::TrackedFile ocl = test::track_file(input, "opencl", batch, tmp, params, device, true);
   test::expect_same_outputs(ref, ocl, "opencl", what);
   return ocl.all;
 }

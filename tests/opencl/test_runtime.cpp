@@ -91,7 +91,7 @@ TEST(OpenClCli, TrackWithTheOpenClBackendGivesTheReferenceBytes) {
   const std::string in = test::shell_quote(test::data_file("ecd/shapes_rotation.txt"));
   const auto a = test::run_cli("track " + in + " --tracks " + tmp.file("a.csv") + " --labels " + tmp.file("a.lab"), tmp);
   ASSERT_EQ(a.code, 0) << a.err;
-  const auto b = test::run_cli("track " + in + " --backend opencl --device 0 --batch 777 --kernels-dir " +
+  const auto b = test::run_cli("track " + in + " --backend opencl --opencl-start wait --device 0 --batch 777 --kernels-dir " +
                                    test::shell_quote(std::string(PLTRACK_SOURCE_DIR) + "/kernels") + " --tracks " +
                                    tmp.file("b.csv") + " --labels " + tmp.file("b.lab") + " --summary " + tmp.file("b.json"),
                                tmp);
@@ -103,6 +103,16 @@ TEST(OpenClCli, TrackWithTheOpenClBackendGivesTheReferenceBytes) {
   EXPECT_TRUE(test::read_file(tmp.file("b.lab")) == test::read_file(tmp.file("c.lab")));
   EXPECT_TRUE(test::read_file(tmp.file("a.lab")) == test::read_file(tmp.file("c.lab")));
   const std::string summary = test::read_file(tmp.file("b.json"));
+  EXPECT_NE(summary.find("\"host_start_batches\": 0,"), std::string::npos) << "--opencl-start wait: the device from the first batch";
+  // The default start: the host tracks until the runtime is up; the same bytes.
+  const auto d = test::run_cli("track " + in + " --backend opencl --batch 777 --tracks " + tmp.file("d.csv") + " --labels " +
+                                   tmp.file("d.lab"), tmp);
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_TRUE(test::read_file(tmp.file("d.csv")) == test::read_file(tmp.file("c.csv")));
+  EXPECT_TRUE(test::read_file(tmp.file("d.lab")) == test::read_file(tmp.file("c.lab")));
+  const auto bad = test::run_cli("track " + in + " --backend opencl --opencl-start soon", tmp);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("async or wait"), std::string::npos) << bad.err;
   for (const char* key : {"host_confirmations", "host_tests_new_objects", "time_filter_kernel_s", "time_match_kernel_s",
                           "time_transfer_s", "time_host_commit_s"}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key;

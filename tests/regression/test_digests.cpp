@@ -142,6 +142,7 @@ TEST_P(Digests, OutputsMatchThePinnedDigests) {
   o.reader.sensor = c.sensor;
   o.params = preset_params(c.preset);
   o.params.hibernation = c.hibernation;
+  o.backend_options.opencl_async_start = false;  // opencl: the kernels from the first event, not the host start
   const auto expected = pinned();
   for (const std::string& backend : backends()) {
     o.backend = backend;
