@@ -3,9 +3,10 @@
 # build-aarch64/ (Release) with Debian's g++-aarch64-linux-gnu and the arm64
 # packages of the dependencies, through cmake/aarch64-linux-gnu.cmake.
 # Installs what is missing first (scripts/install-deps-aarch64.sh).
-# Extra arguments go to cmake. OpenCL is off by default here: there is no
-# arm64 OpenCL device to test it on under qemu (docs/tx2.md); pass
-# -DPLTRACK_OPENCL=ON to cross-compile the OpenCL backend as well. The Python
+# Extra arguments go to cmake. OpenCL is off by default here (the package
+# then needs no OpenCL loader); pass -DPLTRACK_OPENCL=ON to cross-compile the
+# OpenCL backend as well (scripts/test-aarch64.sh does, and tests it on an
+# arm64 PoCL under qemu: docs/tx2.md). The Python
 # module is left out (it would be built for the host's x86-64 interpreter).
 # PLTRACK_AARCH64_BUILD_DIR overrides the build folder.
 set -euo pipefail

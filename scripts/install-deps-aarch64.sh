@@ -8,8 +8,9 @@
 # -> binutils:arm64 -> binutils-aarch64-linux-gnu:arm64, which cannot be
 # installed beside the cross binutils (binutils-aarch64-linux-gnu:amd64) that
 # g++-aarch64-linux-gnu needs. The OpenCL headers and the arm64 ICD loader are
-# installed, so -DPLTRACK_OPENCL=ON cross-compiles the OpenCL backend; it has
-# no device to run on under qemu here (see docs/tx2.md).
+# installed, so -DPLTRACK_OPENCL=ON cross-compiles the OpenCL backend; its
+# tests run under qemu on an arm64 PoCL unpacked, not installed, by
+# scripts/pocl-arm64.sh (docs/tx2.md).
 set -euo pipefail
 
 PACKAGES=(

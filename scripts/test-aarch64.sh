@@ -3,22 +3,29 @@
 #   1. cross-builds everything into build-aarch64/ (scripts/build-aarch64.sh);
 #   2. checks that the aarch64 pltrack holds no fused multiply-add instruction
 #      (FMA rounds differently from the x86-64 multiply-then-add);
-#   3. runs the aarch64 test suite under qemu-aarch64-static; its
+#   3. runs the aarch64 test suite under qemu-aarch64-static, the OpenCL
+#      backend on an arm64 PoCL (scripts/pocl-arm64.sh) included; its
 #      test_regression must produce the very digests pinned from the x86-64
-#      build (tests/regression/digests.txt): every shared recording and five
-#      simulated streams, tracks, labels and summary;
+#      build (tests/regression/digests.txt) with every backend (reference,
+#      tbb, opencl): every shared recording and the simulated streams,
+#      tracks, labels and summary;
 #   4. compares byte for byte what the x86-64 build/pltrack and the aarch64
 #      pltrack write for every simulator scenario (another seed than the
 #      digests): events, ground truth and simulation summary; then tracks,
 #      labels and evaluation of the same x86-simulated events.
 # PLTRACK_AARCH64_TESTS: a ctest -R regex for step 3 (default: every test);
+# PLTRACK_AARCH64_EXCLUDE: a ctest -E regex for step 3 (default: the OpenCL
+#   identity sweeps over every recording, scenario, path and compute-unit
+#   count, 10-20 minutes under qemu; the digests run the opencl backend on
+#   the same recordings and scenarios, and the kernel, start-up and CLI tests
+#   of test_opencl run);
 # PLTRACK_AARCH64_COMPARE_S: simulated seconds per scenario in step 4 (default 2).
 # Needs build/pltrack (x86-64; scripts/build.sh builds it if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
 
-scripts/build-aarch64.sh -DPLTRACK_WERROR=ON
+scripts/build-aarch64.sh -DPLTRACK_WERROR=ON -DPLTRACK_OPENCL=ON
 [ -x build/pltrack ] || scripts/build.sh
 a64=build-aarch64
 
@@ -32,9 +39,13 @@ if [ "$fused" != 0 ]; then
 fi
 echo "test-aarch64: none ($(( $(date +%s) - start )) s so far)"
 
-echo "test-aarch64: the aarch64 test suite under qemu"
+echo "test-aarch64: the aarch64 test suite under qemu (OpenCL on an arm64 PoCL)"
+# The guest environment only (qemu's QEMU_SET_ENV): host processes keep theirs.
+export "$(scripts/pocl-arm64.sh "$a64/pocl-arm64" --env)"
+exclude="${PLTRACK_AARCH64_EXCLUDE-OpenClIdentity\.(EverySharedRecording|SimulatedScenarios|EveryPath|EveryComputeUnit|AprilTagNeedsFew)}"
 ctest_args=(--output-on-failure -j "$(nproc)")
 [ -z "${PLTRACK_AARCH64_TESTS:-}" ] || ctest_args+=(-R "$PLTRACK_AARCH64_TESTS")
+[ -z "$exclude" ] || ctest_args+=(-E "$exclude")
 (cd "$a64" && ctest "${ctest_args[@]}")
 echo "test-aarch64: suite passed ($(( $(date +%s) - start )) s so far)"
 
