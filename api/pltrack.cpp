@@ -33,13 +33,15 @@ auto translating(F&& f) -> decltype(f()) {
 
 TrackOptions track_options(const Options& o) {
   TrackOptions t;
-  t.params = preset_params(o.preset);
+  t.params = preset_params(o.preset.empty() ? kDefaultPreset : o.preset);
   if (!o.params_file.empty()) {
     std::ifstream in(o.params_file);
     if (!in) throw Error("cannot read parameter file " + o.params_file);
     std::stringstream ss;
     ss << in.rdbuf();
-    apply_params_json(t.params, ss.str(), o.params_file);
+    const std::string text = ss.str();
+    // A summary read back with the default preset starts from the spec, as --params does.
+    t.params = params_from(o.preset.empty() ? nullptr : o.preset.c_str(), &text, o.params_file);
   }
   for (const auto& [name, value] : o.params) set_param(t.params, name, value);
   t.params.validate();

@@ -13,19 +13,23 @@ namespace pltrack::cli {
 
 Params take_params(Args& args) {
   // The preset first, then the file, then --set: each refines the one before.
-  Params p;
-  try {
-    p = preset_params(args.value("--preset").value_or(kDefaultPreset));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const std::optional<std::string> preset = args.value("--preset");
+  std::optional<std::string> text;
+  std::string source;
   if (auto file = args.value("--params")) {
     std::ifstream in(*file);
     if (!in) throw UsageError("cannot read --params file " + *file);
     std::stringstream ss;
     ss << in.rdbuf();
-    apply_params_json(p, ss.str(), *file);
+    text = ss.str();
+    source = *file;
   }
+  try {
+    if (preset) (void)preset_params(*preset);  // a bad name is a usage error; a bad file is the file's own error
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  Params p = params_from(preset ? preset->c_str() : nullptr, text ? &*text : nullptr, source);
   for (const std::string& kv : args.values("--set")) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw UsageError("--set expects name=value, got \"" + kv + "\"");

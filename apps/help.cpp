@@ -43,7 +43,7 @@ constexpr Entry kOptions[] = {
      "                       OpenCL runtime comes up, then hands over (the same bytes); wait: the device\n"
      "                       from the first event (default: async)\n"
      "  --preset NAME        starting parameters: paper (the spec) or robust (docs/algorithm.md \"Presets\")\n"
-     "                       (default: paper)\n"
+     "                       (default: robust)\n"
      "  --params F.json      tracker parameters from a JSON file, on top of the preset (`pltrack params`)\n"
      "  --set name=value     one parameter, after --params; repeatable\n"
      "  --no-hibernation     never hibernate lines: the Everding-style baseline (default: hibernation on)\n"
@@ -63,7 +63,7 @@ constexpr Entry kOptions[] = {
      "  --quiet              no progress line and no report on stderr (default: both, progress on a terminal)\n"
      "  An output \"-\" is standard output; missing folders of outputs are created.\n"},
     {"params",
-     "  --preset NAME        starting parameters: paper (the spec) or robust (default: paper)\n"
+     "  --preset NAME        starting parameters: paper (the spec) or robust (default: robust)\n"
      "  --params F.json      a JSON file on top of the preset\n"
      "  --set name=value     one parameter; repeatable\n"},
     {"simulate",

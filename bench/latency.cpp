@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     close(to_child[1]);
     close(from_child[0]);
     close(from_child[1]);
-    std::vector<std::string> args = {pltrack, "track", "-", "--tracks", "-", "--quiet", "--backend", backend};
+    std::vector<std::string> args = {pltrack, "track", "-", "--tracks", "-", "--quiet", "--preset", "paper", "--backend", backend};
     args.insert(args.end(), extra.begin(), extra.end());
     std::vector<char*> cargs;
     for (std::string& a : args) cargs.push_back(a.data());

@@ -42,4 +42,11 @@ std::vector<JsonMember> read_flat_json_object(std::string_view text, const std::
   return out;
 }
 
+bool has_params_member(std::string_view text) {
+  const nlohmann::ordered_json doc = nlohmann::ordered_json::parse(text.begin(), text.end(), nullptr, false);
+  if (!doc.is_object()) return false;
+  const auto it = doc.find("params");
+  return it != doc.end() && it->is_object();
+}
+
 }  // namespace pltrack::io

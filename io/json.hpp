@@ -90,5 +90,8 @@ struct JsonMember {
 // `source` and the byte offset for malformed JSON, and the member for a
 // value of another type.
 std::vector<JsonMember> read_flat_json_object(std::string_view text, const std::string& source);
+// Whether `text` is a JSON object with an object member "params" (a
+// `pltrack track` summary); false for malformed JSON too.
+bool has_params_member(std::string_view text);
 
 }  // namespace pltrack::io

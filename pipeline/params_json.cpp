@@ -16,6 +16,13 @@ void apply_params_json(Params& p, std::string_view json, const std::string& sour
   }
 }
 
+Params params_from(const char* preset, const std::string* json, const std::string& source) {
+  const bool summary = json && io::has_params_member(*json);
+  Params p = preset ? preset_params(preset) : summary ? Params{} : preset_params(kDefaultPreset);
+  if (json) apply_params_json(p, *json, source);
+  return p;
+}
+
 std::string params_to_json(const Params& p) {
   io::JsonObject j;
   for (const ParamInfo& i : list_params(p)) {

@@ -57,15 +57,17 @@ io::ReaderOptions reader_options(py::handle sensor, bool drop_invalid) {
 // preset= (as --preset: the starting point), then params (a dict or a
 // parameter file), then the other keywords, as the CLI's --params and --set.
 Params to_params(py::handle params, const py::kwargs& keywords) {
-  Params p;
+  Params p = preset_params(kDefaultPreset);
   py::dict overrides;
+  std::optional<std::string> preset;
   for (const auto& [key, value] : keywords) {
     if (key.cast<std::string>() != "preset") {
       overrides[key] = value;
       continue;
     }
     try {
-      p = preset_params(value.cast<std::string>());
+      preset = value.cast<std::string>();
+      p = preset_params(*preset);
     } catch (const std::invalid_argument& e) {
       throw py::value_error(e.what());
     } catch (const py::cast_error&) {
@@ -80,7 +82,8 @@ Params to_params(py::handle params, const py::kwargs& keywords) {
     if (!in) throw py::value_error("cannot read parameter file " + path);
     std::stringstream ss;
     ss << in.rdbuf();
-    apply_params_json(p, ss.str(), path);
+    const std::string text = ss.str();
+    p = params_from(preset ? preset->c_str() : nullptr, &text, path);  // a summary without preset=: from the spec
   } else if (!params.is_none()) {
     apply_params_json(p, json_dumps(params), "params");
   }

@@ -74,7 +74,7 @@ for in in "$@"; do
       bin="${configs[$k]%%|*}" args="${configs[$k]#*|}"
       # shellcheck disable=SC2086  # the arguments are several words
       t0=$(date +%s%N)
-      /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$bin" track "$in" --backend $args --quiet >/dev/null
+      /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$bin" track "$in" --preset paper --backend $args --quiet >/dev/null
       t1=$(date +%s%N)
       read -r _ u s <"$tmp/t"
       awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f\n", (b - a) / 1e9}' >>"$tmp/wall.$k"

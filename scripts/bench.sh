@@ -94,7 +94,7 @@ rss_file, binary, backend, events = sys.argv[1:5]
 # children in RUSAGE_CHILDREN (about 60 ms here, half an AprilTag run).
 before = resource.getrusage(resource.RUSAGE_CHILDREN)
 start = time.monotonic()
-subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss_file, binary, "track", events, "--backend", backend, "--quiet"],
+subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss_file, binary, "track", events, "--preset", "paper", "--backend", backend, "--quiet"],
                stdout=subprocess.DEVNULL, check=True)
 wall = time.monotonic() - start
 r = resource.getrusage(resource.RUSAGE_CHILDREN)

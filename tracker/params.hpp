@@ -204,7 +204,9 @@ std::vector<ParamInfo> list_params(const Params& p);
 // name, listing the known ones.
 Params preset_params(std::string_view name);
 const std::vector<std::string>& preset_names();
-// The preset the CLI starts from when none is named.
-inline constexpr const char* kDefaultPreset = "paper";
+// The preset the CLI, the API, the Python module and the ROS node start from
+// when none is named: robust, which meets or beats paper on every target
+// figure of docs/quality.md (within noise). Params{} stays the spec (paper).
+inline constexpr const char* kDefaultPreset = "robust";
 
 }  // namespace pltrack

@@ -66,7 +66,7 @@ enum class Label : std::uint8_t { Filtered = 0, Dropped = 1, Line = 2, Cluster =
 
 struct Options {
   std::string backend = "auto";  // auto, reference, tbb, opencl (the outputs are the same)
-  std::string preset = "paper";  // paper (the spec) or robust
+  std::string preset;  // paper (the spec) or robust; empty: the default, robust (as the CLI)
   std::string params_file;       // a JSON parameter file, on top of the preset (as --params)
   // name=value pairs after the file (as --set); `pltrack params` lists the names.
   std::vector<std::pair<std::string, std::string>> params;

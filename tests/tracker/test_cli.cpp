@@ -259,5 +259,43 @@ TEST(Cli, NoHibernationAndParamsFileChangeTheRun) {
   EXPECT_NE(test::read_file(s2).find("\"line_reach_px\": 8"), std::string::npos);
 }
 
+// The default preset is robust (docs/quality.md, "Why robust is the
+// default"); paper stays one flag away.
+TEST(Cli, TheDefaultPresetIsRobust) {
+  TempDir tmp;
+  const auto def = run_cli("params", tmp), rob = run_cli("params --preset robust", tmp), pap = run_cli("params --preset paper", tmp);
+  ASSERT_EQ(def.code, 0) << def.err;
+  EXPECT_EQ(def.out, rob.out);
+  EXPECT_NE(def.out, pap.out);
+  const std::string in = write_generated(tmp);
+  const std::string s = tmp.file("s.json");
+  ASSERT_EQ(run_cli("track " + shell_quote(in) + " --quiet --summary " + shell_quote(s), tmp).code, 0);
+  EXPECT_NE(test::read_file(s).find("\"id_handover\": true"), std::string::npos) << "the default run is robust's";
+}
+
+// A summary's params block lists what differs from the spec: read back
+// without --preset, it reproduces the run it came from, paper's included,
+// whatever the default preset is.
+TEST(Cli, ASummaryReadBackReproducesItsRunWhateverTheDefault) {
+  TempDir tmp;
+  const std::string in = write_generated(tmp);
+  for (const char* preset : {"paper", "robust"}) {
+    const std::string s = tmp.file(std::string(preset) + ".json"), a = tmp.file(std::string(preset) + "-a.csv"),
+                      b = tmp.file(std::string(preset) + "-b.csv");
+    ASSERT_EQ(run_cli("track " + shell_quote(in) + " --quiet --preset " + preset + " --tracks " + shell_quote(a) +
+                          " --summary " + shell_quote(s),
+                      tmp)
+                  .code,
+              0);
+    ASSERT_EQ(run_cli("track " + shell_quote(in) + " --quiet --params " + shell_quote(s) + " --tracks " + shell_quote(b), tmp).code, 0);
+    EXPECT_TRUE(test::read_file(a) == test::read_file(b)) << preset << ": the summary read back gives other tracks";
+  }
+  // A flat parameter file applies on top of the default preset.
+  const std::string flat = tmp.file("flat.json"), f = tmp.file("f.json");
+  test::write_file(flat, R"({"line_reach_px": 8})");
+  ASSERT_EQ(run_cli("track " + shell_quote(in) + " --quiet --params " + shell_quote(flat) + " --summary " + shell_quote(f), tmp).code, 0);
+  EXPECT_NE(test::read_file(f).find("\"id_handover\": true"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pltrack

@@ -3,7 +3,7 @@
 <launch>
   <arg name="topic" default="/dvs/events"/>
   <arg name="backend" default="auto"/>
-  <arg name="preset" default="paper"/>
+  <arg name="preset" default="robust"/>
   <arg name="params" default=""/>
   <node pkg="pltrack_ros" type="pltrack_node" name="pltrack_node" output="screen" required="true">
     <param name="topic" value="$(arg topic)"/>

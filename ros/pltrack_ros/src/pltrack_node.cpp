@@ -61,7 +61,7 @@ class Node {
     pnh.param<std::string>("frame_id", frame_, "camera");
     pnh.param("marker_scale", marker_scale_, 0.01);
     pnh.param<std::string>("backend", options_.backend, "auto");
-    pnh.param<std::string>("preset", options_.preset, "paper");
+    pnh.param<std::string>("preset", options_.preset, "robust");
     pnh.param<std::string>("params", options_.params_file, "");
     pnh.param("threads", options_.threads, 0);
     for (const std::string& name : pltrack::api::parameter_names()) {
