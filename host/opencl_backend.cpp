@@ -58,7 +58,7 @@ OpenClBackend::OpenClBackend(std::shared_ptr<RuntimeStart> start, SensorSize sen
   if (options_.device_from_batch == 0 && (options_.wait_for_device || start_->ready())) {
     take_over();  // up already (or to be waited for): the device from the first event
   } else {
-    host_filter_.emplace(sensor, params_);
+    host_.emplace(sensor, params_);
   }
 }
 
@@ -76,11 +76,11 @@ void OpenClBackend::take_over() {
   if (options_.filter_kernels) layout.kernels = *options_.filter_kernels;
   try {
     dev_ = std::make_unique<DeviceStages>(*runtime_, sensor_, params_, layout);
-    if (host_filter_ && host_latest_ != kNever) dev_->filter.load_surfaces(host_filter_->surface(), host_latest_);
+    if (host_ && host_latest_ != kNever) dev_->filter.load_surfaces(host_->filter().surface(), host_latest_);
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe(e, "OpenCL start-up"));
   }
-  host_filter_.reset();
+  host_.reset();
 }
 
 void OpenClBackend::finish() {
@@ -179,19 +179,12 @@ void OpenClBackend::rebuild_grid() {
   grid_dirty_ = false;
 }
 
-// Before the device takes over: what the reference backend does.
-void OpenClBackend::track_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
-  host_passed_.resize(end - begin);
-  for (std::size_t i = begin; i < end; ++i) host_passed_[i - begin] = host_filter_->process(ev[i]);
-  host_latest_ = ev.t[end - 1];
-  index_.commit(ev, begin, end, host_passed_.data(), core, index_matches_);
-  counters_.host_start_events += end - begin;
-}
-
 void OpenClBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   if (begin >= end) return;
-  if (!dev_) {
-    track_on_host(ev, begin, end, core);
+  if (!dev_) {  // before the device takes over: the reference backend itself
+    host_->process(ev, begin, end, core);
+    host_latest_ = ev.t[end - 1];
+    counters_.host_start_events += end - begin;
     return;
   }
   wait_filter(end);

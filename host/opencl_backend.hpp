@@ -21,7 +21,7 @@
 #include "host/runtime_start.hpp"
 #include "reference/match_index.hpp"
 #include "tracker/backend.hpp"
-#include "tracker/sae_filter.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace pltrack::opencl {
 
@@ -140,7 +140,6 @@ class OpenClBackend final : public Backend {
   };
 
   void take_over();
-  void track_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
   void wait_filter(std::size_t end);
   void match_on_host(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
   void match_with_kernel(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core);
@@ -158,10 +157,9 @@ class OpenClBackend final : public Backend {
   OpenClOptions options_;
   std::size_t match_min_ = OpenClOptions::kNeverKernel;  // options_.match_min_events resolved for the device
   std::unique_ptr<DeviceStages> dev_;
-  // Until the device takes over: the reference's filter, and the latest event it saw.
-  std::optional<SaeFilter> host_filter_;
+  // Until the device takes over: the reference backend, and the latest event it saw.
+  std::optional<ReferenceBackend> host_;
   Micros host_latest_ = kNever;
-  std::vector<std::uint8_t> host_passed_;
   std::size_t batches_ = 0;  // input batches prepared
   DeviceBatch batch_;
   mutable Profiler prof_;  // harvested when the device is idle (prepare, timing)

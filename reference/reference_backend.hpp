@@ -21,6 +21,8 @@ class ReferenceBackend final : public Backend {
   ReferenceBackend(SensorSize sensor, const Params& params) : filter_(sensor, params), index_(sensor) {}
   std::string name() const override { return "reference"; }
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
+  // The filter's state (the opencl backend hands it to the device when it takes over).
+  const SaeFilter& filter() const { return filter_; }
 
  private:
   SaeFilter filter_;

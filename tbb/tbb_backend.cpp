@@ -412,10 +412,9 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
   const std::size_t n = end - begin;
   // About 8 chunks per thread, so that workers can match ahead of the
   // committer also in the short microbatches of a sparse scene.
-  const std::size_t size =
-      threads_ == 1 ? options_.chunk
-                    : std::clamp<std::size_t>(n / (std::max<std::size_t>(1, options_.chunks_per_thread) * static_cast<std::size_t>(threads_)),
-                                              std::min(options_.min_chunk, options_.chunk), options_.chunk);
+  const std::size_t size = std::clamp<std::size_t>(
+      n / (std::max<std::size_t>(1, options_.chunks_per_thread) * static_cast<std::size_t>(threads_)),
+      std::min(options_.min_chunk, options_.chunk), options_.chunk);
   const std::size_t nchunks = (n + size - 1) / size;
   while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());
   for (std::size_t j = 0; j < nchunks; ++j) {
