@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <tuple>
 #include <vector>
 
 #include "io/file_reader.hpp"
@@ -41,6 +42,51 @@ std::optional<Micros> parse_decimal_seconds(std::string_view s) {
   return seconds * 1'000'000 + micros + (round_up ? 1 : 0);
 }
 
+std::optional<PlainTextEvent> parse_plain_text_line(std::string_view line) {
+  const char* c = line.data();
+  const char* const end = c + line.size();
+  const auto digit = [&] { return c < end && static_cast<unsigned>(*c - '0') < 10u; };
+  const auto spaces = [&] {
+    const char* s = c;
+    while (c < end && (*c == ' ' || *c == '\t' || *c == '\r')) ++c;
+    return c != s;
+  };
+  const auto number = [&](std::ptrdiff_t max_digits, std::int64_t& v) {
+    const char* s = c;
+    v = 0;
+    while (digit()) v = v * 10 + (*c++ - '0');
+    return c != s && c - s <= max_digits;
+  };
+  PlainTextEvent e;
+  std::int64_t seconds = 0, micros = 0;
+  if (!number(12, seconds)) return std::nullopt;
+  int frac_digits = 0;
+  bool round_up = false;
+  if (c < end && *c == '.') {
+    for (++c; digit(); ++c, ++frac_digits) {
+      if (frac_digits < 6) {
+        micros = micros * 10 + (*c - '0');
+      } else if (frac_digits == 6) {
+        round_up = *c >= '5';  // as parse_decimal_seconds: halves up
+      }
+    }
+  }
+  if (!spaces() || !number(9, e.x) || !spaces() || !number(9, e.y) || !spaces()) return std::nullopt;
+  if (c < end && (*c == '0' || *c == '1')) {
+    e.p = *c++ == '1' ? 1 : 0;
+  } else if (end - c >= 2 && c[0] == '-' && c[1] == '1') {
+    e.p = 0;
+    c += 2;
+  } else {
+    return std::nullopt;
+  }
+  spaces();
+  if (c != end) return std::nullopt;
+  for (int k = frac_digits; k < 6; ++k) micros *= 10;
+  e.t = seconds * 1'000'000 + micros + (round_up ? 1 : 0);
+  return e;
+}
+
 std::string format_seconds(Micros t) {
   char buf[40];
   const bool negative = t < 0;
@@ -65,6 +111,59 @@ std::string clip(std::string_view f) {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
+}  // namespace
+
+TextLine parse_text_line(std::string_view line) {
+  TextLine r;
+  std::size_t i = 0;
+  auto skip_space = [&] {
+    while (i < line.size() && is_space(line[i])) ++i;
+  };
+  auto next_field = [&]() -> std::string_view {
+    skip_space();
+    const std::size_t s = i;
+    while (i < line.size() && !is_space(line[i])) ++i;
+    return line.substr(s, i - s);
+  };
+  const auto error = [&](std::string message) {
+    r.kind = TextLine::Error;
+    r.error = std::move(message);
+    return r;
+  };
+  skip_space();
+  if (i == line.size() || line[i] == '#') {  // blank or comment
+    r.kind = TextLine::Skip;
+    return r;
+  }
+  const auto f_t = next_field();
+  const auto f_x = next_field();
+  const auto f_y = next_field();
+  const auto f_p = next_field();
+  skip_space();
+  if (f_p.empty() || i != line.size()) return error("expected 4 fields \"t x y p\", got \"" + clip(line) + "\"");
+  const auto t = parse_decimal_seconds(f_t);
+  if (!t) return error("bad timestamp \"" + clip(f_t) + "\" (decimal seconds expected)");
+  r.event.t = *t;
+  for (const auto& [f, name, v] : {std::tuple{f_x, "x", &r.event.x}, std::tuple{f_y, "y", &r.event.y}}) {
+    const bool digits_only = !f.empty() && f.find_first_not_of("0123456789") == std::string_view::npos;
+    auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), *v);
+    if (!digits_only || ec != std::errc() || ptr != f.data() + f.size()) {
+      return error(std::string("bad ") + name + " coordinate \"" + clip(f) + "\"");
+    }
+  }
+  if (f_p == "1") {
+    r.event.p = 1;
+  } else if (f_p == "0" || f_p == "-1") {
+    r.event.p = 0;
+  } else {
+    return error("bad polarity \"" + clip(f_p) + "\" (0, 1 or -1 expected)");
+  }
+  r.kind = TextLine::Event;
+  return r;
+}
+
+namespace {
+
 class TextReader final : public FileReader {
  public:
   TextReader(const std::string& path, const ReaderOptions& options)
@@ -78,7 +177,13 @@ class TextReader final : public FileReader {
     std::string_view line;
     // With events in hand, a live input that has nothing more now ends the batch.
     while (out.size() < max_events && next_line(line, out.empty())) {
-      parse_line(line, out);
+      if (const auto e = parse_plain_text_line(line)) {
+        if (validator_.accept(e->t, e->x, e->y, [&] { return "line " + std::to_string(line_no_); })) {
+          out.push_back(Event{e->t, static_cast<std::uint16_t>(e->x), static_cast<std::uint16_t>(e->y), e->p});
+        }
+      } else {
+        parse_line(line, out);  // anything unusual, errors included
+      }
     }
     return !out.empty();
   }
@@ -124,53 +229,13 @@ class TextReader final : public FileReader {
   }
 
   void parse_line(std::string_view line, EventBatch& out) {
-    std::size_t i = 0;
-    auto skip_space = [&] {
-      while (i < line.size() && is_space(line[i])) ++i;
-    };
-    auto next_field = [&]() -> std::string_view {
-      skip_space();
-      const std::size_t s = i;
-      while (i < line.size() && !is_space(line[i])) ++i;
-      return line.substr(s, i - s);
-    };
-    skip_space();
-    if (i == line.size() || line[i] == '#') return;  // blank or comment
-    const auto f_t = next_field();
-    const auto f_x = next_field();
-    const auto f_y = next_field();
-    const auto f_p = next_field();
-    skip_space();
+    const TextLine r = parse_text_line(line);
+    if (r.kind == TextLine::Skip) return;
     auto where = [&] { return "line " + std::to_string(line_no_); };
-    if (f_p.empty() || i != line.size()) {
-      validator_.fail(where(), "expected 4 fields \"t x y p\", got \"" + clip(line) + "\"");
+    if (r.kind == TextLine::Error) validator_.fail(where(), r.error);
+    if (validator_.accept(r.event.t, r.event.x, r.event.y, where)) {
+      out.push_back(Event{r.event.t, static_cast<std::uint16_t>(r.event.x), static_cast<std::uint16_t>(r.event.y), r.event.p});
     }
-    const auto t = parse_decimal_seconds(f_t);
-    if (!t) validator_.fail(where(), "bad timestamp \"" + clip(f_t) + "\" (decimal seconds expected)");
-    const std::int64_t x = parse_coordinate(f_x, "x");
-    const std::int64_t y = parse_coordinate(f_y, "y");
-    std::uint8_t p = 0;
-    if (f_p == "1") {
-      p = 1;
-    } else if (f_p == "0" || f_p == "-1") {
-      p = 0;
-    } else {
-      validator_.fail(where(), "bad polarity \"" + clip(f_p) + "\" (0, 1 or -1 expected)");
-    }
-    if (validator_.accept(*t, x, y, where)) {
-      out.push_back(Event{*t, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), p});
-    }
-  }
-
-  std::int64_t parse_coordinate(std::string_view f, const char* name) {
-    std::int64_t v = -1;
-    const bool digits_only = !f.empty() && f.find_first_not_of("0123456789") == std::string_view::npos;
-    auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (!digits_only || ec != std::errc() || ptr != f.data() + f.size()) {
-      validator_.fail("line " + std::to_string(line_no_),
-                      std::string("bad ") + name + " coordinate \"" + clip(f) + "\"");
-    }
-    return v;
   }
 
   std::vector<char> buf_;

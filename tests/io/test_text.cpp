@@ -2,6 +2,10 @@
 // the file and the line.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <string>
+#include <vector>
+
 #include "io/text_format.hpp"
 #include "tests/io/io_test_util.hpp"
 #include "tests/support/test_data.hpp"
@@ -132,6 +136,49 @@ TEST(TextReader, SensorOptionWidensTheCheck) {
   io::ReaderOptions o;
   o.sensor = SensorSize{640, 480};
   EXPECT_EQ(read_all(f, o).events.size(), 1u);
+}
+
+// The reader's one-pass path for the common line must read exactly what the
+// general parser reads. Random lines from field-like pieces (good ones and
+// every kind of near miss) and random byte edits of good lines: wherever
+// the fast path takes a line, the general parser reads the same event.
+TEST(TextReader, FastPathReadsWhatTheGeneralParserReads) {
+  const std::vector<std::string> times = {"0", "1.5", "0.000001", "12.", "3.1234565", "3.1234564999", "123456789012",
+                                          "1234567890123", ".5", "1e3", "-1", "+1", "1.2.3", "0x1", "", "7.000000500"};
+  const std::vector<std::string> coords = {"0", "12", "007", "345", "999999999", "9999999999", "-3", "+3", "1a", "", "3.0"};
+  const std::vector<std::string> pols = {"0", "1", "-1", "2", "+1", "10", "-0", "", "1.0", "-"};
+  const std::vector<std::string> seps = {" ", "\t", "  ", " \r ", "", ",", "\v"};
+  const std::vector<std::string> tails = {"", " ", "\r", " \t\r", " #", " x", "\f"};
+  std::mt19937 rng(20261224);
+  const auto pick = [&](const std::vector<std::string>& v) { return v[rng() % v.size()]; };
+  int fast = 0, general_only = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string line = (i % 7 == 0 ? pick(seps) : "") + pick(times) + pick(seps) + pick(coords) + pick(seps) +
+                       pick(coords) + pick(seps) + pick(pols) + pick(tails);
+    if (i % 3 == 0) {  // a good line with one byte changed
+      line = "12.3456785 " + std::to_string(rng() % 400) + " " + std::to_string(rng() % 300) + " " + std::to_string(rng() % 2);
+      line[rng() % line.size()] = "0123456789 .-\t\r#x"[rng() % 17];
+    }
+    const auto e = io::parse_plain_text_line(line);
+    if (!e) {
+      ++general_only;
+      continue;
+    }
+    ++fast;
+    const io::TextLine g = io::parse_text_line(line);
+    ASSERT_EQ(g.kind, io::TextLine::Event) << "line \"" << line << "\": " << g.error;
+    EXPECT_EQ(g.event.t, e->t) << line;
+    EXPECT_EQ(g.event.x, e->x) << line;
+    EXPECT_EQ(g.event.y, e->y) << line;
+    EXPECT_EQ(g.event.p, e->p) << line;
+  }
+  // Both paths were exercised.
+  EXPECT_GT(fast, 2000);
+  EXPECT_GT(general_only, 2000);
+  // The common forms take the fast path.
+  for (const char* l : {"1.5 1 2 1", "0.000001\t3\t4\t-1", "1744227144.7327125 345 259 0\r", "5. 0 0 1  "}) {
+    EXPECT_TRUE(io::parse_plain_text_line(l).has_value()) << l;
+  }
 }
 
 }  // namespace
