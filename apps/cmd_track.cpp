@@ -109,6 +109,15 @@ TrackOptions take_track_options(Args& args, bool resolve_auto) {
     if (o.backend_options.opencl_compute_units < 1) throw UsageError("--opencl-compute-units must be >= 1");
     if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-compute-units applies to --backend opencl only");
   }
+  if (auto m = args.value("--opencl-read-ahead")) {
+    try {
+      o.backend_options.opencl_read_ahead = std::stoi(*m);
+    } catch (const std::logic_error&) {
+      throw UsageError("bad --opencl-read-ahead \"" + *m + "\"");
+    }
+    if (o.backend_options.opencl_read_ahead < 0) throw UsageError("--opencl-read-ahead must be >= 0");
+    if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-read-ahead applies to --backend opencl only");
+  }
   if (auto m = args.value("--opencl-start")) {
     if (*m != "async" && *m != "wait") throw UsageError("--opencl-start must be async or wait, not \"" + *m + "\"");
     if (BackendFactory::resolve(o.backend) != "opencl") throw UsageError("--opencl-start applies to --backend opencl only");

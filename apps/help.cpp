@@ -42,6 +42,8 @@ constexpr Entry kOptions[] = {
      "  --opencl-start async|wait  opencl backend: async tracks the first batches on the host while the\n"
      "                       OpenCL runtime comes up, then hands over (the same bytes); wait: the device\n"
      "                       from the first event (default: async)\n"
+     "  --opencl-read-ahead N  opencl backend: input batches decoded ahead on a thread of their own while\n"
+     "                       the tracking thread matches and commits; 0: none (default: 2)\n"
      "  --preset NAME        starting parameters: paper (the spec) or robust (docs/algorithm.md \"Presets\")\n"
      "                       (default: robust)\n"
      "  --params F.json      tracker parameters from a JSON file, on top of the preset (`pltrack params`)\n"

@@ -9,6 +9,7 @@
 
 #include "host/verdict.hpp"
 #include "tracker/match.hpp"
+#include "tracker/read_ahead.hpp"
 
 namespace pltrack::opencl {
 namespace {
@@ -88,6 +89,15 @@ void OpenClBackend::finish() {
   const auto wait = Clock::now();
   runtime_ = start_->get();  // the stream ended on the host: the runtime's error, if any, is still the run's
   startup_wait_s_ += seconds_since(wait);
+}
+
+void OpenClBackend::feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) {
+  if (options_.read_ahead == 0) {
+    Backend::feed(source, read_size, track);
+    return;
+  }
+  ReadAhead ahead(source, read_size, options_.read_ahead);
+  while (const EventBatch* batch = ahead.next()) track(*batch);
 }
 
 void OpenClBackend::prepare(const EventBatch& events) {

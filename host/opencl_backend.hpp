@@ -61,6 +61,11 @@ struct OpenClOptions {
   // does not depend on timing: tests).
   std::size_t device_from_batch = 0;
   bool wait_for_device = false;
+  // The whole-stream feed (Backend::feed) decodes up to this many input
+  // batches ahead on a thread of its own (tracker/read_ahead.hpp) while the
+  // calling thread tracks; 0: it reads each batch itself. Speed only: the
+  // batches reach the tracker in the same order either way.
+  std::size_t read_ahead = 2;
 };
 
 struct OpenClCounters {
@@ -117,6 +122,7 @@ class OpenClBackend final : public Backend {
   void prepare(const EventBatch& events) override;
   void process(const EventBatch& events, std::size_t begin, std::size_t end, TrackerCore& core) override;
   void finish() override;
+  void feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) override;
   std::vector<BackendFigure> figures() const override;
 
   const OpenClCounters& counters() const { return counters_; }

@@ -90,6 +90,7 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& requested, Sens
     opencl::OpenClOptions oo;
     if (options_.opencl_match_min >= 0) oo.match_min_events = static_cast<std::size_t>(options_.opencl_match_min);
     if (options_.opencl_filter_piece > 0) oo.filter_piece = options_.opencl_filter_piece;
+    if (options_.opencl_read_ahead >= 0) oo.read_ahead = static_cast<std::size_t>(options_.opencl_read_ahead);
     if (options_.opencl_filter_kernels >= 0) {
       oo.filter_kernels = options_.opencl_filter_kernels == 0   ? opencl::FilterKernels::Events
                           : options_.opencl_filter_kernels == 1 ? opencl::FilterKernels::Tiles

@@ -31,6 +31,9 @@ struct BackendOptions {
   // OpenCL: the runtime comes up on another thread while the first batches
   // are tracked on the host (the same bytes); false: make() waits for it.
   bool opencl_async_start = true;
+  // OpenCL: input batches decoded ahead on a thread of their own while this
+  // one tracks (OpenClOptions::read_ahead; 0: read on the tracking thread).
+  int opencl_read_ahead = -1;  // -1: the default
 };
 
 class BackendFactory {

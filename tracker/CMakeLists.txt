@@ -14,6 +14,7 @@ add_library(pltrack_tracker
   line_checks.cpp
   line_ids.cpp
   tracker.cpp
+  read_ahead.cpp
   # Beyond the spec (preset robust): one file per rule, called through the
   # hooks of extensions/extensions.hpp.
   extensions/extensions.cpp
@@ -27,4 +28,4 @@ add_library(pltrack_tracker
   extensions/motion_model.cpp
 )
 target_include_directories(pltrack_tracker PUBLIC ${PLTRACK_ROOT})
-target_link_libraries(pltrack_tracker PUBLIC pltrack_core Eigen3::Eigen)
+target_link_libraries(pltrack_tracker PUBLIC pltrack_core Eigen3::Eigen Threads::Threads)

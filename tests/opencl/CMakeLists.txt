@@ -6,6 +6,7 @@ if(TARGET pltrack_opencl)
       test_match_kernel.cpp
       test_identity.cpp
       test_start.cpp
+      test_read_ahead.cpp
       test_gpu_compile.cpp
     LIBS pltrack_opencl pltrack_pipeline pltrack_sim)
   # clang's OpenCL front end for the GPU compile check (test_gpu_compile.cpp).

@@ -22,3 +22,9 @@ pltrack_add_test(test_tracker
     extensions/test_birth_join.cpp
     extensions/test_motion_model.cpp
   LIBS pltrack_pipeline pltrack_sim)
+
+# Decoding ahead on a thread (tracker/read_ahead.hpp): small, so that the
+# ThreadSanitizer stage (scripts/tsan.sh) builds it quickly.
+pltrack_add_test(test_read_ahead
+  SOURCES test_read_ahead.cpp
+  LIBS pltrack_tracker)
