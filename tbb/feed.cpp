@@ -203,13 +203,22 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
         ahead.produce();
       });
     };
+    // After a small batch (a trickle) no worker is woken: the next batch is
+    // read and filtered here (Ahead::next does it when nobody produces).
+    bool trickle = false;
+    const std::function<void()> start_unless_trickle = [&] {
+      if (!trickle) start();
+    };
     try {
       start();
       for (;;) {
-        Slot& s = ahead.next(start);
+        Slot& s = ahead.next(start_unless_trickle);
+        const std::size_t events = s.events.size();
         const bool more = track(s);
         if (!more) break;
-        if (ahead.release()) start();
+        trickle = events < backend.trickle_events();
+        if (trickle) backend.count_trickle_batch();
+        if (ahead.release() && !trickle) start();
       }
     } catch (...) {
       ahead.stop();

@@ -459,14 +459,16 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
 }
 
 std::vector<BackendFigure> TbbBackend::figures() const {
-  // Only figures that do not depend on the schedule.
+  // Only figures that do not depend on the schedule (tbb_trickle_batches:
+  // on a live input, on the batches its timing gives).
   return {{"tbb_threads", static_cast<std::int64_t>(threads_)},
           {"tbb_path", std::string(serial_ ? "reference" : "parallel")},
           {"tbb_filter_tiles", static_cast<std::int64_t>(tiles_ ? tiles_->tiles() : 0)},
           {"tbb_grid_builds", counters_.grid_builds},
           {"tbb_match_chunks", counters_.match_chunks},
           {"tbb_new_object_tests", counters_.new_object_tests},
-          {"tbb_handoffs", counters_.handoffs}};
+          {"tbb_handoffs", counters_.handoffs},
+          {"tbb_trickle_batches", counters_.trickle_batches}};
 }
 
 }  // namespace pltrack

@@ -70,6 +70,12 @@ struct TbbOptions {
   // the arena at once: asleep there it came 15 us into the ticks' per-line
   // loops on average, a third of a loop. 0: back at once.
   std::size_t linger_polls = 2048;
+  // A trickle: after a batch of fewer events than this (a live input at a
+  // low rate), the calling thread reads and filters the next batch itself
+  // instead of waking a worker to do it ahead: the worker's spin after so
+  // small a task cost 20 times the reference's CPU at 10,000 events/s
+  // (docs/tbb.md, "A trickle"). 0: always ahead.
+  std::size_t trickle_events = 2048;
 
   // Coarse: the only hand-over is one per read chunk (decoded and filtered
   // ahead); every microbatch and tick on the calling thread.
@@ -109,6 +115,10 @@ struct TbbCounters {
   // filtered ahead, match windows and per-line loops shared with helpers
   // (each is one wake-up and one wait; independent of the schedule).
   std::uint64_t handoffs = 0;
+  // Batches the feed read and filtered on the calling thread after a small
+  // one (TbbOptions::trickle_events): on a file only the end, on a live
+  // input as many as its rate and timing give.
+  std::uint64_t trickle_batches = 0;
 };
 
 class TbbBackend final : public Backend {
@@ -142,6 +152,8 @@ class TbbBackend final : public Backend {
   // filtered batch only later.
   bool help_open_window();
   std::size_t linger_polls() const { return options_.linger_polls; }
+  std::size_t trickle_events() const { return options_.trickle_events; }
+  void count_trickle_batch() { ++counters_.trickle_batches; }
   void use_verdicts(std::vector<std::uint8_t>* pass) {
     ahead_ = pass;
     ++counters_.handoffs;  // a batch filtered on the other thread

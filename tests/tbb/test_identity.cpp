@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "reference/reference_backend.hpp"
@@ -119,6 +120,65 @@ TEST(TbbIdentity, PipelinedReaderErrorIsTheReferences) {
   const std::string want = message("reference", 0);
   EXPECT_NE(want.find("outside the"), std::string::npos) << want;
   for (const int threads : kThreads) EXPECT_EQ(message("tbb", threads), want) << "threads " << threads;
+}
+
+// A live input's batches: sizes cycling through `sizes` (a trickle, then bursts).
+class SizedBatches final : public BatchSource {
+ public:
+  SizedBatches(const EventBatch& s, std::vector<std::size_t> sizes) : s_(s), sizes_(std::move(sizes)) {}
+  bool next_batch(EventBatch& out, std::size_t max_events) override {
+    out.clear();
+    const std::size_t n = std::min({sizes_[k_++ % sizes_.size()], max_events, s_.size() - at_});
+    for (std::size_t i = 0; i < n; ++i) out.push_back(s_[at_ + i]);
+    at_ += n;
+    return n > 0;
+  }
+
+ private:
+  const EventBatch& s_;
+  std::vector<std::size_t> sizes_;
+  std::size_t k_ = 0, at_ = 0;
+};
+
+TEST(TbbIdentity, ATrickleIsReadOnTheCallingThreadWithTheSameBytes) {
+  // Batches of a few hundred events (a live input at a low rate) are read
+  // and filtered on the calling thread, larger ones ahead on a worker; the
+  // bytes are the reference's either way and the count says which ran.
+  test::TempDir tmp;
+  const test::LoadedEvents sim = test::simulate_events(tmp, "sim.bin", "powerline-flight", 0.4, 3);
+  const Params p;
+  const auto ref = test::run_stream(sim.events, sim.sensor, p, std::make_unique<ReferenceBackend>(sim.sensor, p), 4096);
+  struct Case {
+    std::vector<std::size_t> sizes;
+    std::size_t trickle_events;
+  };
+  for (const Case& c : {Case{{300}, 2048}, Case{{300, 5000, 7, 1, 2047, 2048, 60000}, 2048}, Case{{300}, 0}}) {
+    for (const int threads : {2, 3}) {
+      TbbOptions to;
+      to.threads = threads;
+      to.trickle_events = c.trickle_events;
+      auto owned = std::make_unique<TbbBackend>(sim.sensor, p, to);
+      TbbBackend& backend = *owned;
+      test::Capture cap;
+      Tracker tr(sim.sensor, p, std::move(owned), &cap, 4096);
+      SizedBatches source(sim.events, c.sizes);
+      backend.feed(source, 65536, [&](const EventBatch& b) { tr.push(b); });
+      tr.finish();
+      const std::string what = "sizes[0] " + std::to_string(c.sizes[0]) + " of " + std::to_string(c.sizes.size()) +
+                               ", trickle below " + std::to_string(c.trickle_events) + ", threads " + std::to_string(threads);
+      EXPECT_TRUE(cap.labels == ref.first) << what << ": labels differ";
+      EXPECT_TRUE(cap.tracks == ref.second) << what << ": tracks differ";
+      // The batches tracked that were small (each is followed by one read here).
+      SizedBatches count(sim.events, c.sizes);
+      EventBatch b;
+      std::uint64_t small = 0;
+      while (count.next_batch(b, 65536)) small += b.size() < c.trickle_events ? 1 : 0;
+      EXPECT_EQ(backend.counters().trickle_batches, small) << what;
+      if (c.trickle_events > 0) {
+        EXPECT_GT(small, c.sizes.size() == 1 ? 100u : 5u) << what;
+      }
+    }
+  }
 }
 
 // In-memory runs (Tracker::push, no pipeline): every label and track row.
