@@ -43,7 +43,8 @@ std::string q(const std::string& s) { return "'" + s + "'"; }
 // the bytes arrive). No std::regex: GCC 12 warns inside it under ASan.
 std::string comparable(std::string s) {
   for (const char* key : {"input", "wall_s", "events_per_s", "delay_chunks", "delay_median_ms", "delay_p99_ms",
-                          "tbb_grid_builds", "tbb_match_chunks", "tbb_new_object_tests", "tbb_handoffs"}) {
+                          "tbb_grid_builds", "tbb_match_chunks", "tbb_new_object_tests", "tbb_handoffs",
+                          "tbb_trickle_batches"}) {
     std::string member = "\"";  // built piecewise: GCC 12 -Wrestrict false positive on "x" + string + "y"
     member += key;
     member += "\": ";
