@@ -54,8 +54,11 @@ std::optional<PlainTextEvent> parse_plain_text_line(std::string_view line) {
   const auto number = [&](std::ptrdiff_t max_digits, std::int64_t& v) {
     const char* s = c;
     v = 0;
-    while (digit()) v = v * 10 + (*c++ - '0');
-    return c != s && c - s <= max_digits;
+    while (digit()) {
+      if (c - s == max_digits) return false;  // longer: the general parser's (no overflow here)
+      v = v * 10 + (*c++ - '0');
+    }
+    return c != s;
   };
   PlainTextEvent e;
   std::int64_t seconds = 0, micros = 0;

@@ -144,8 +144,10 @@ TEST(TextReader, SensorOptionWidensTheCheck) {
 // the fast path takes a line, the general parser reads the same event.
 TEST(TextReader, FastPathReadsWhatTheGeneralParserReads) {
   const std::vector<std::string> times = {"0", "1.5", "0.000001", "12.", "3.1234565", "3.1234564999", "123456789012",
-                                          "1234567890123", ".5", "1e3", "-1", "+1", "1.2.3", "0x1", "", "7.000000500"};
-  const std::vector<std::string> coords = {"0", "12", "007", "345", "999999999", "9999999999", "-3", "+3", "1a", "", "3.0"};
+                                          "1234567890123", ".5", "1e3", "-1", "+1", "1.2.3", "0x1", "", "7.000000500",
+                                          "99999999999999999999.5"};
+  const std::vector<std::string> coords = {"0",  "12", "007", "345", "999999999", "9999999999", "-3", "+3", "1a", "", "3.0",
+                                           "99999999999999999999999"};
   const std::vector<std::string> pols = {"0", "1", "-1", "2", "+1", "10", "-0", "", "1.0", "-"};
   const std::vector<std::string> seps = {" ", "\t", "  ", " \r ", "", ",", "\v"};
   const std::vector<std::string> tails = {"", " ", "\r", " \t\r", " #", " x", "\f"};
