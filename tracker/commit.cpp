@@ -72,7 +72,7 @@ void TrackerCore::commit_filtered(const Event& e, const MatchVerdict& v) {
   } else if (v.line_matches >= 2) {
     label(Label::Dropped, -1);  // ambiguous: joins nothing, not stored as unassigned
   } else {
-    ext_.on_unmatched_event(e, lines_);
+    ext_.on_unmatched_event(e, lines_, epoch_);
     if (v.n_clusters > 0) {
       join_clusters(e, v);
     } else {

@@ -42,9 +42,10 @@ class Extensions {
   Extensions(SensorSize sensor, const Params& params, const MergeRule& merge);
 
   // --- commit (spec §4-§6, §9) ---
-  // A filtered event that matched no line.
-  void on_unmatched_event(const Event& e, std::vector<Line>& lines) const {
-    if (flanks_.on) note_flank(flanks_, e, lines);
+  // A filtered event that matched no line; `epoch`: the core's snapshot
+  // epoch (TrackerCore::snapshot_epoch), which every tick changes.
+  void on_unmatched_event(const Event& e, std::vector<Line>& lines, std::uint64_t epoch) {
+    if (flanks_.on) flank_counter_.note(flanks_, e, lines, epoch);
   }
   // An event joined `l`.
   void on_line_event(Line& l) const {
@@ -103,6 +104,7 @@ class Extensions {
   Params p_;
   MergeRule merge_;
   FlankRule flanks_;
+  FlankCounter flank_counter_;
   CentreRule centre_;
   CrossingRule crossings_;
   MotionModel motion_;

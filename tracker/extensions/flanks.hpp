@@ -29,6 +29,34 @@ struct FlankRule {
 // Counts `e` (an event that matched no line) for the lines it lies beside.
 void note_flank(const FlankRule& rule, const Event& e, std::vector<Line>& lines);
 
+// note_flank for a stream of events, with the same counts: it visits only
+// the lines that can count (an ID or all_lines, and matchable), and tests
+// each first by its normal distance computed from a compact copy of its
+// geometry (a linear function of the event's x, y and t, no division);
+// only a line that this pre-test cannot rule out, with a margin far above
+// its rounding, gets note_flank's exact test. (The exact scan over every
+// line per unmatched event was a third of a robust run on the AprilTag
+// recording.) Geometry, IDs and the set of lines change only at ticks,
+// which change the core's snapshot epoch; between ticks lines are only
+// appended. So the copy is rebuilt when `epoch` changes and extended by
+// the lines appended since.
+class FlankCounter {
+ public:
+  void note(const FlankRule& rule, const Event& e, std::vector<Line>& lines, std::uint64_t epoch);
+
+ private:
+  void sync(const FlankRule& rule, const std::vector<Line>& lines, std::uint64_t epoch, Micros t);
+
+  // Per candidate: the signed normal distance of (x, y) at base_ + dt_ms
+  // is about nx x + ny y - k0 - k1 dt_ms.
+  std::vector<double> nx_, ny_, k0_, k1_;
+  std::vector<std::size_t> index_;
+  Micros base_ = 0;
+  std::uint64_t epoch_ = 0;
+  bool built_ = false;
+  std::size_t synced_ = 0;  // lines [0, synced_) are candidates or cannot count
+};
+
 // The count starts again (at every check, for a line with an ID).
 inline void reset_flanks(Line& l) { l.ext.flanks = FlankCounts{}; }
 

@@ -21,7 +21,7 @@ TEST(ExtensionsOff, EveryHookIsTheSpecsBehaviourWithThePaperPreset) {
   const Line before = lines[0];
 
   ext.begin_check(20000, lines);
-  ext.on_unmatched_event({20000, 173, 134, 1}, lines);
+  ext.on_unmatched_event({20000, 173, 134, 1}, lines, 1);
   ext.on_line_event(lines[0]);
   EXPECT_EQ(lines[0].ext.flanks.n[0] + lines[0].ext.flanks.n[1] + lines[0].ext.flanks.own, 0) << "no flank counts";
 

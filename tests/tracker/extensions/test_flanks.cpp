@@ -5,6 +5,10 @@
 // neither.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "../core_fixture.hpp"
 #include "made_lines.hpp"
 #include "tracker/extensions/clutter_flank.hpp"
@@ -57,6 +61,71 @@ TEST(Flanks, OnlyLinesWithAnIdUnlessAnInitializationRuleReadsThem) {
   p.clutter_max_flank = 0.4;
   note_flank(FlankRule::from(p), at(173, 134), lines);
   EXPECT_EQ(lines[0].ext.flanks.n[0] + lines[0].ext.flanks.n[1], 1);
+}
+
+TEST(Flanks, TheCounterCountsWhatNoteFlankCounts) {
+  // FlankCounter (the core's path: a pre-test on a compact copy, rebuilt
+  // per epoch) against note_flank's plain scan: random moving lines at
+  // every angle, some without an ID, some degenerate, lines appended
+  // between events, new epochs; events near and on the band's edges.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const bool all_lines : {false, true}) {
+    Params p = flanks_on();
+    if (all_lines) p.clutter_max_flank = 0.4;
+    const FlankRule rule = FlankRule::from(p);
+    std::vector<Line> plain, counted;
+    FlankCounter counter;
+    std::uint64_t epoch = 1;
+    Micros t = 1'000'000;
+    int counted_events = 0;
+    for (int step = 0; step < 4000; ++step) {
+      if (step % 97 == 0 && !plain.empty()) {  // a tick: new geometry, IDs given, a line removed
+        ++epoch;
+        const std::size_t k = rng() % plain.size();
+        plain[k].geom.gx += 3;
+        plain[k].id = plain[k].id < 0 ? step : -1;
+        counted[k].geom = plain[k].geom;
+        counted[k].id = plain[k].id;
+        if (step % 3 == 0) {
+          plain.erase(plain.begin()), counted.erase(counted.begin());
+        }
+      }
+      if (plain.size() < 60 && step % 13 == 0) {
+        const LineState st = u(rng) < 0.3 ? LineState::Initializing : LineState::Active;
+        Line l = made_line(20 + 300 * u(rng), 20 + 220 * u(rng), 6.3 * u(rng), 10 + 150 * u(rng), u(rng) - 0.5, st,
+                           st == LineState::Initializing ? -1 : static_cast<std::int64_t>(step));
+        if (step % 5 == 0) l.geom.matchable = false;
+        if (step % 7 == 0) l.geom.uy = 0, l.geom.ux = -1;  // the canonical side's tie
+        plain.push_back(l);
+        counted.push_back(l);
+      }
+      t += static_cast<Micros>(200 * u(rng));
+      Event e;
+      if (!plain.empty() && u(rng) < 0.7) {  // near a line, some on its band's edges
+        const LineGeom& g = plain[rng() % plain.size()].geom;
+        const Point2 m = line_midpoint(g, t);
+        const double off = u(rng) < 0.3 ? (rng() % 2 ? rule.band : rule.outer) : 10 * u(rng) - 5;
+        const double along = 80 * u(rng) - 40;
+        e = at(static_cast<int>(std::lround(m.x + off * g.ux - along * g.uy)),
+               static_cast<int>(std::lround(m.y + off * g.uy + along * g.ux)), t);
+      } else {
+        e = at(static_cast<int>(346 * u(rng)), static_cast<int>(260 * u(rng)), t);
+      }
+      note_flank(rule, e, plain);
+      counter.note(rule, e, counted, epoch);
+    }
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      const FlankCounts& a = plain[i].ext.flanks;
+      const FlankCounts& b = counted[i].ext.flanks;
+      EXPECT_EQ(a.n[0], b.n[0]) << "line " << i;
+      EXPECT_EQ(a.n[1], b.n[1]) << "line " << i;
+      EXPECT_EQ(a.sum[0], b.sum[0]) << "line " << i;  // the same arithmetic: equal, not near
+      EXPECT_EQ(a.sum[1], b.sum[1]) << "line " << i;
+      counted_events += static_cast<int>(a.n[0] + a.n[1]);
+    }
+    EXPECT_GT(counted_events, 300) << "the events must land beside lines, or the test proves little";
+  }
 }
 
 TEST(Flanks, TheSpecCountsNothing) {
