@@ -79,7 +79,7 @@ TEST(Flanks, TheCounterCountsWhatNoteFlankCounts) {
     std::uint64_t epoch = 1;
     Micros t = 1'000'000;
     int counted_events = 0;
-    for (int step = 0; step < 4000; ++step) {
+    for (int step = 0; step < 20000; ++step) {
       if (step % 97 == 0 && !plain.empty()) {  // a tick: new geometry, IDs given, a line removed
         ++epoch;
         const std::size_t k = rng() % plain.size();
@@ -88,13 +88,20 @@ TEST(Flanks, TheCounterCountsWhatNoteFlankCounts) {
         counted[k].geom = plain[k].geom;
         counted[k].id = plain[k].id;
         if (step % 3 == 0) {
+          counted_events += static_cast<int>(plain.front().ext.flanks.n[0] + plain.front().ext.flanks.n[1]);
           plain.erase(plain.begin()), counted.erase(counted.begin());
         }
       }
       if (plain.size() < 60 && step % 13 == 0) {
+        // One draw per statement: argument order is the compiler's, and the
+        // stream must be the same on every platform.
         const LineState st = u(rng) < 0.3 ? LineState::Initializing : LineState::Active;
-        Line l = made_line(20 + 300 * u(rng), 20 + 220 * u(rng), 6.3 * u(rng), 10 + 150 * u(rng), u(rng) - 0.5, st,
-                           st == LineState::Initializing ? -1 : static_cast<std::int64_t>(step));
+        const double x = 20 + 300 * u(rng);
+        const double y = 20 + 220 * u(rng);
+        const double theta = 6.3 * u(rng);
+        const double length = 10 + 150 * u(rng);
+        const double v = u(rng) - 0.5;
+        Line l = made_line(x, y, theta, length, v, st, st == LineState::Initializing ? -1 : static_cast<std::int64_t>(step));
         if (step % 5 == 0) l.geom.matchable = false;
         if (step % 7 == 0) l.geom.uy = 0, l.geom.ux = -1;  // the canonical side's tie
         plain.push_back(l);
@@ -110,7 +117,9 @@ TEST(Flanks, TheCounterCountsWhatNoteFlankCounts) {
         e = at(static_cast<int>(std::lround(m.x + off * g.ux - along * g.uy)),
                static_cast<int>(std::lround(m.y + off * g.uy + along * g.ux)), t);
       } else {
-        e = at(static_cast<int>(346 * u(rng)), static_cast<int>(260 * u(rng)), t);
+        const int x = static_cast<int>(346 * u(rng));
+        const int y = static_cast<int>(260 * u(rng));
+        e = at(x, y, t);
       }
       note_flank(rule, e, plain);
       counter.note(rule, e, counted, epoch);
@@ -124,7 +133,7 @@ TEST(Flanks, TheCounterCountsWhatNoteFlankCounts) {
       EXPECT_EQ(a.sum[1], b.sum[1]) << "line " << i;
       counted_events += static_cast<int>(a.n[0] + a.n[1]);
     }
-    EXPECT_GT(counted_events, 300) << "the events must land beside lines, or the test proves little";
+    EXPECT_GT(counted_events, 400) << "the events must land beside lines, or the test proves little";
   }
 }
 
