@@ -16,6 +16,10 @@ class BatchSource {
   // source may return a batch with no events but a time_floor (the stream's
   // time has passed it, io::ReaderOptions::time_markers).
   virtual bool next_batch(EventBatch& out, std::size_t max_events) = 0;
+  // A live stream (standard input): a batch is what has arrived, however
+  // few events. A backend that decodes ahead on another thread reads such
+  // a stream itself, since ahead it would cut it into ever smaller batches.
+  virtual bool live() const { return false; }
 };
 
 }  // namespace pltrack

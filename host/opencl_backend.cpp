@@ -92,7 +92,10 @@ void OpenClBackend::finish() {
 }
 
 void OpenClBackend::feed(BatchSource& source, std::size_t read_size, const TrackBatch& track) {
-  if (options_.read_ahead == 0) {
+  // A live input is read here: ahead, each write of the sender became a
+  // batch of its own, and each batch a filter launch (at 1 M events/s live
+  // the CPU load doubled and the p99 delay went from 0.3 to 4 ms).
+  if (options_.read_ahead == 0 || source.live()) {
     Backend::feed(source, read_size, track);
     return;
   }

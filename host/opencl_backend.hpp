@@ -63,8 +63,9 @@ struct OpenClOptions {
   bool wait_for_device = false;
   // The whole-stream feed (Backend::feed) decodes up to this many input
   // batches ahead on a thread of its own (tracker/read_ahead.hpp) while the
-  // calling thread tracks; 0: it reads each batch itself. Speed only: the
-  // batches reach the tracker in the same order either way.
+  // calling thread tracks; 0: it reads each batch itself, as it does on a
+  // live input (BatchSource::live). Speed only: the batches reach the
+  // tracker in the same order either way.
   std::size_t read_ahead = 2;
 };
 

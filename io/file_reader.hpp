@@ -17,6 +17,7 @@ class FileReader : public EventReader {
   SensorSize sensor() const final { return validator_.sensor(); }
   Format format() const final { return format_; }
   const ReadCounts& counts() const final { return validator_.counts(); }
+  bool live() const final { return file_.is_stream(); }
 
  protected:
   // `sensor`: the size until the header says otherwise (set_sensor).

@@ -128,6 +128,15 @@ TEST(TextReader, DropInvalidCountsInsteadOfFailing) {
   EXPECT_EQ(r.counts.dropped_backwards, 1u);
 }
 
+TEST(TextReader, AFileIsNotALiveStream) {
+  // BatchSource::live: a backend that decodes ahead reads a live stream
+  // (standard input) itself; a file it may read ahead.
+  TempDir d;
+  const std::string f = d.file("a.txt");
+  write_bytes(f, "1.5 1 2 1\n");
+  EXPECT_FALSE(io::open_events(f)->live());
+}
+
 TEST(TextReader, SensorOptionWidensTheCheck) {
   TempDir d;
   const std::string f = d.file("vga.txt");
