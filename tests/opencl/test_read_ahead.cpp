@@ -23,11 +23,7 @@ TEST(OpenClReadAhead, TheReadersErrorIsTheReferences) {
   test::TempDir tmp;
   const std::string input =
       test::prefix_file(test::simulate_file(tmp, "sim.bin", "powerline-flight", 1.5), 150000, tmp, "bad");
-  {
-    std::ofstream out(input, std::ios::binary | std::ios::app);
-    const std::uint64_t w = (std::uint64_t{2000000} & 0xFFFFFFFFFFull) | (std::uint64_t{4000} << 40) | (std::uint64_t{10} << 52);
-    for (int i = 0; i < 8; ++i) out.put(static_cast<char>(w >> (8 * i)));
-  }
+  test::append_record_outside_the_sensor(input);
   const auto message = [&](const std::string& backend, int read_ahead) {
     BackendOptions bo;
     bo.opencl_async_start = false;

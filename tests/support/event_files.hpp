@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -50,6 +51,14 @@ inline std::string prefix_file(const std::string& input, std::size_t n, const Te
   }
   w->finish();
   return out;
+}
+
+// Appends to a pltrack binary file one record whose x (4000) lies outside
+// any sensor of the simulator: the reader fails there, deep in the file.
+inline void append_record_outside_the_sensor(const std::string& bin) {
+  std::ofstream out(bin, std::ios::binary | std::ios::app);
+  const std::uint64_t w = (std::uint64_t{2000000} & 0xFFFFFFFFFFull) | (std::uint64_t{4000} << 40) | (std::uint64_t{10} << 52);
+  for (int i = 0; i < 8; ++i) out.put(static_cast<char>(w >> (8 * i)));
 }
 
 // The shared recordings the readers of this build can read to the end, sorted.
