@@ -71,6 +71,11 @@ TrackOptions take_track_options(Args& args, bool resolve_auto) {
     if (BackendFactory::resolve(o.backend) != "tbb") throw UsageError("--tbb-design applies to --backend tbb only");
     o.backend_options.tbb_design = *d;
   }
+  if (auto g = args.value("--tbb-guard")) {
+    if (*g != "on" && *g != "off") throw UsageError("--tbb-guard must be on or off");
+    if (BackendFactory::resolve(o.backend) != "tbb") throw UsageError("--tbb-guard applies to --backend tbb only");
+    o.backend_options.tbb_guard = *g == "on";
+  }
   if (auto d = args.value("--device")) {
     try {
       o.backend_options.device = std::stoi(*d);

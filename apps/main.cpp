@@ -15,7 +15,7 @@ const Command kCommands[] = {
     {"info", "pltrack info FILE|- [--sensor S] [--drop-invalid] [--topic NAME]",
      "print one JSON object with the file's event figures (events, on, sums, times, size, format; a bag's topics)",
      cmd_info},
-    {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend auto|reference|tbb|opencl] [--batch N] [--threads N] [--tbb-design coarse|medium|fine] "
+    {"track", "pltrack track FILE|- [--sensor S] [--topic NAME] [--backend auto|reference|tbb|opencl] [--batch N] [--threads N] [--tbb-design coarse|medium|fine] [--tbb-guard on|off] "
               "[--device N] [--kernels-dir DIR] [--opencl-match-min N] [--opencl-filter-piece N] [--opencl-compute-units N] [--opencl-start async|wait] [--opencl-read-ahead N] [--preset paper|robust] [--no-hibernation] [--drop-invalid] "
               "[--params F.json] [--set name=value]... [--tracks OUT.csv|-] [--labels OUT.csv|OUT.bin] [--summary OUT.json] "
               "[--max-lag-ms N [--stream-speed X]] [--time-markers]",

@@ -74,7 +74,8 @@ std::unique_ptr<Backend> BackendFactory::make(const std::string& requested, Sens
   if (name == "reference") return std::make_unique<ReferenceBackend>(sensor, params);
 #ifdef PLTRACK_HAVE_TBB
   if (name == "tbb") {
-    const TbbOptions to = TbbOptions::design(options_.tbb_design, options_.threads);
+    TbbOptions to = TbbOptions::design(options_.tbb_design, options_.threads);
+    to.guard.enabled = options_.tbb_guard;
     return std::make_unique<TbbBackend>(sensor, params, to);
   }
 #endif

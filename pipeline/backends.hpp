@@ -20,6 +20,9 @@ class RuntimeStart;
 struct BackendOptions {
   int threads = 0;          // tbb backend: worker threads (0: every hardware thread)
   std::string tbb_design = "medium";  // tbb backend: coarse, medium or fine (TbbOptions::design)
+  // tbb backend: solo (the reference's work on the calling thread) while
+  // other work holds the cores (ContentionGuard); false: always parallel.
+  bool tbb_guard = true;
   int device = -1;          // OpenCL device index (-1: $PLTRACK_OPENCL_DEVICE, else the first GPU, else 0)
   std::string kernels_dir;  // OpenCL kernel sources to build (empty: $PLTRACK_KERNELS_DIR, else embedded)
   // OpenCL: microbatches with fewer filtered events are matched on the host

@@ -20,5 +20,5 @@ fi
 # to TSan, and the suppressions name only oneTBB's own internals
 # (scripts/tsan.supp says why each is there).
 export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp}"
-build-tsan/tests/tbb/test_tbb --gtest_filter='TileFilter.*:MatchGrid.*:TbbIdentity.Synthetic*:TbbIdentity.NewObjects*:TbbIdentity.Pipelined*:TbbIdentity.ATrickle*:TbbIdentity.ParallelChecks*:TbbCrossing.*:TbbLoop.*'
+build-tsan/tests/tbb/test_tbb --gtest_filter='TileFilter.*:MatchGrid.*:TbbIdentity.Synthetic*:TbbIdentity.NewObjects*:TbbIdentity.Pipelined*:TbbIdentity.ATrickle*:TbbIdentity.SoloStretches*:ContentionGuard.*:SchedstatSource.*:TbbIdentity.ParallelChecks*:TbbCrossing.*:TbbLoop.*'
 build-tsan/tests/tracker/test_read_ahead

@@ -5,6 +5,7 @@ add_library(pltrack_tbb
   match_grid.cpp
   tbb_backend.cpp
   feed.cpp
+  contention_guard.cpp
 )
 target_include_directories(pltrack_tbb PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_tbb PUBLIC pltrack_tracker pltrack_reference TBB::tbb)

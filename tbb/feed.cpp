@@ -29,6 +29,7 @@ inline void cpu_pause() {
 struct Slot {
   EventBatch events;
   std::vector<std::uint8_t> pass;
+  bool filtered = false;       // pass holds the batch's verdicts; else the tracker filters it
   bool last = false;           // the reader had nothing more (events empty)
   std::exception_ptr error;    // the reader's or the filter's, at this batch
 };
@@ -47,8 +48,12 @@ class Ahead {
       : reader_(reader), backend_(backend), read_size_(read_size), slots_(kSlots) {}
 
   // Produces up to `limit` batches while a slot is free; false if another
-  // thread is producing.
-  bool produce(std::size_t limit = kSlots) {
+  // thread is producing. filter false (the tracking thread's batch when it
+  // runs solo): the batch is only read; the tracker filters it microbatch
+  // by microbatch, as the reference does, while the events are in cache.
+  // A batch read unfiltered is tracked (so filtered) before any later one
+  // is read: the tracking thread starts no producer after it until then.
+  bool produce(std::size_t limit = kSlots, bool filter = true) {
     {
       std::lock_guard<std::mutex> lock(m_);
       if (producing_) return false;
@@ -60,7 +65,7 @@ class Ahead {
         {
           std::lock_guard<std::mutex> lock(m_);
           const bool full = produced_ >= released_ + kSlots;
-          if (made == limit || done_ || stop_ || (full && (lingered || limit == 1))) {
+          if (made == limit || done_ || stop_ || (paused_ && limit > 1) || (full && (lingered || limit == 1))) {
             producing_ = false;
             ready_.notify_all();
             return true;
@@ -75,9 +80,13 @@ class Ahead {
       // Outside the lock: the slot is this thread's until it is published.
       s->error = nullptr;
       s->last = false;
+      s->filtered = false;
       try {
         s->last = !reader_.next_batch(s->events, read_size_);
-        if (!s->last && !s->events.empty()) backend_.filter_ahead(s->events, s->pass);
+        if (filter && !s->last && !s->events.empty()) {
+          backend_.filter_ahead(s->events, s->pass);
+          s->filtered = true;
+        }
       } catch (...) {
         s->error = std::current_exception();
       }
@@ -90,11 +99,12 @@ class Ahead {
     }
   }
 
-  // The next batch in stream order, once decoded and filtered. If nobody is
-  // producing (the producer task has not started yet, or it stopped at a
-  // full ring), this thread decodes and filters that one batch itself and
-  // starts a producer for the rest; else it waits for the producer.
-  Slot& next(const std::function<void()>& start_producer) {
+  // The next batch in stream order, once decoded (and filtered, if it was
+  // read ahead). If nobody is producing (the producer task has not started
+  // yet, or it stopped at a full ring), this thread decodes that one batch
+  // itself (and filters it unless `solo`) and starts a producer for the
+  // rest; else it waits for the producer.
+  Slot& next(const std::function<void()>& start_producer, bool solo = false) {
     for (;;) {
       {
         std::unique_lock<std::mutex> lock(m_);
@@ -104,7 +114,7 @@ class Ahead {
           continue;
         }
       }
-      produce(1);
+      produce(1, !solo);
       start_producer();
     }
   }
@@ -117,6 +127,14 @@ class Ahead {
     ++released_;
     released_hint_.store(released_, std::memory_order_relaxed);
     return !producing_ && !done_ && !stop_;
+  }
+
+  // Solo (ContentionGuard): a running producer returns after its batch in
+  // hand, so that no worker competes for a core with the tracking thread.
+  void pause(bool paused) {
+    std::lock_guard<std::mutex> lock(m_);
+    paused_ = paused;
+    stopping_.store(stop_ || paused_, std::memory_order_relaxed);
   }
 
   void stop() {
@@ -132,10 +150,10 @@ class Ahead {
   std::vector<Slot> slots_;
   std::mutex m_;
   std::condition_variable ready_;
-  bool producing_ = false, done_ = false, stop_ = false;
+  bool producing_ = false, done_ = false, stop_ = false, paused_ = false;
   std::size_t produced_ = 0;  // batches published; slot produced_ % kSlots is filled next
   std::size_t released_ = 0;  // batches done with; slot released_ % kSlots is tracked next
-  // Read without the lock while lingering: released_, and stop_.
+  // Read without the lock while lingering: released_, and stop_ || paused_.
   std::atomic<std::size_t> released_hint_{0};
   std::atomic<bool> stopping_{false};
 
@@ -177,7 +195,8 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
     if (s.error) std::rethrow_exception(s.error);
     if (s.last) return false;
     if (!s.events.empty()) {  // the tracker would not take the verdicts of an empty batch
-      backend.use_verdicts(&s.pass);
+      backend.count_batch_handoff();
+      if (s.filtered) backend.use_verdicts(&s.pass);
       push(s.events);
     } else if (s.events.time_floor != kNever) {
       push(s.events);  // only a time (io::ReaderOptions::time_markers): the ticks up to it
@@ -200,25 +219,29 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
       handoff::publish();
       producers.run([&] {
         const handoff::TaskScope task;
+        backend.enlist();
         ahead.produce();
       });
     };
     // After a small batch (a trickle) no worker is woken: the next batch is
     // read and filtered here (Ahead::next does it when nobody produces).
     bool trickle = false;
+    // Solo (ContentionGuard: the cores are not free), the same: the worker
+    // would wait for a core, and the tracking for the worker.
     const std::function<void()> start_unless_trickle = [&] {
-      if (!trickle) start();
+      if (!trickle && !backend.solo()) start();
     };
     try {
-      start();
+      if (!backend.solo()) start();
       for (;;) {
-        Slot& s = ahead.next(start_unless_trickle);
+        Slot& s = ahead.next(start_unless_trickle, backend.solo());
         const std::size_t events = s.events.size();
         const bool more = track(s);
         if (!more) break;
         trickle = events < backend.trickle_events();
         if (trickle) backend.count_trickle_batch();
-        if (ahead.release() && !trickle) start();
+        ahead.pause(backend.solo());
+        if (ahead.release() && !trickle && !backend.solo()) start();
       }
     } catch (...) {
       ahead.stop();

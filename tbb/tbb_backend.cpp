@@ -66,7 +66,9 @@ TbbBackend::TbbBackend(SensorSize sensor, const Params& params, const TbbOptions
                                                              static_cast<std::size_t>(threads_))
                 : std::nullopt),
       arena_(threads_),
-      grid_(sensor, params, options.cell_px) {
+      grid_(sensor, params, options.cell_px),
+      guard_(threads_, options.guard, options.contention_source),
+      solo_index_(sensor) {
   params_.validate();
   fresh_.lines.resize(grid_.cells());
   fresh_.clusters.resize(grid_.cells());
@@ -85,14 +87,22 @@ TbbBackend::~TbbBackend() = default;
 
 void TbbBackend::prepare(const EventBatch& events) {
   if (serial_) return;  // the reference filters per microbatch
+  guard_.at_batch();
+  if (guard_.solo()) ++counters_.solo_batches;
+  lazy_ = false;
   if (ahead_ != nullptr) {
     if (ahead_->size() != events.size()) throw std::logic_error("TbbBackend: verdicts filtered ahead for another batch");
     pass_ = ahead_;
     ahead_ = nullptr;
     return;
   }
-  filter_ahead(events, own_pass_);
   pass_ = &own_pass_;
+  if (sae_) {  // filtered microbatch by microbatch in process(), as the reference does, while the events are in cache
+    own_pass_.resize(events.size());
+    lazy_ = true;
+    return;
+  }
+  filter_ahead(events, own_pass_);
 }
 
 void TbbBackend::filter_ahead(const EventBatch& events, std::vector<std::uint8_t>& pass) {
@@ -145,6 +155,7 @@ void TbbBackend::share(std::atomic<T*>& slot, T& window, std::size_t helpers, He
           for (std::size_t h = 0; h < helpers; ++h) {
             tasks.run([&] {
               handoff::begin_task();
+              enlist();
               help(window);
               handoff::end_task();
             });
@@ -196,6 +207,10 @@ void TbbBackend::Loop::run(std::size_t n, const Body& body) {
   const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(owner_.threads_ - 1), w.blocks - 1);
   const auto help = [](LoopWindow& lw) { help_loop(lw); };
   ++owner_.counters_.handoffs;
+  if (owner_.solo()) {  // the cores are not free: every line here, in order (no body runs beside it)
+    body(0, 0, n);
+    return;
+  }
   owner_.share(owner_.open_loop_, w, helpers, help, [&] { help_loop(w); });
   if (w.error) std::rethrow_exception(w.error);
 }
@@ -398,6 +413,18 @@ void TbbBackend::commit_chunk(const EventBatch& ev, Chunk& c, bool by_worker, Wi
   });
 }
 
+std::size_t TbbBackend::chunk_size(std::size_t n) const {
+  // chunks_per_thread chunks per thread, so that workers can match ahead of
+  // the committer also in the short microbatches of a sparse scene.
+  return std::clamp<std::size_t>(n / (std::max<std::size_t>(1, options_.chunks_per_thread) * static_cast<std::size_t>(threads_)),
+                                 std::min(options_.min_chunk, options_.chunk), options_.chunk);
+}
+
+std::size_t TbbBackend::nchunks_for(std::size_t n) const {
+  const std::size_t size = chunk_size(n);
+  return (n + size - 1) / size;
+}
+
 void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t end, TrackerCore& core) {
   if (begin >= end) return;
   if (serial_) {
@@ -405,16 +432,20 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
     return;
   }
   if (pass_ == nullptr || pass_->size() != ev.size()) throw std::logic_error("TbbBackend: process() before prepare()");
+  if (lazy_) {  // each microbatch of the batch once, in order: the filter sees the stream in order
+    for (std::size_t i = begin; i < end; ++i) own_pass_[i] = sae_->process(ev[i]) ? 1 : 0;
+  }
+  const std::size_t n = end - begin;
+  if (guard_.solo()) {  // the reference's match and commit, on this thread
+    if (n >= options_.helper_min_events && threads_ > 1 && nchunks_for(n) > 1) ++counters_.handoffs;  // as asked for
+    solo_index_.commit(ev, begin, end, pass_->data() + begin, core, solo_matches_);
+    return;
+  }
   sync_grid(core, ev.t[begin]);
   if (!grid_.covers(ev.t[begin]) || !grid_.covers(ev.t[end - 1])) {
     throw std::logic_error("TbbBackend: a microbatch crosses a refit tick");
   }
-  const std::size_t n = end - begin;
-  // About 8 chunks per thread, so that workers can match ahead of the
-  // committer also in the short microbatches of a sparse scene.
-  const std::size_t size = std::clamp<std::size_t>(
-      n / (std::max<std::size_t>(1, options_.chunks_per_thread) * static_cast<std::size_t>(threads_)),
-      std::min(options_.min_chunk, options_.chunk), options_.chunk);
+  const std::size_t size = chunk_size(n);
   const std::size_t nchunks = (n + size - 1) / size;
   while (chunks_.size() < nchunks) chunks_.push_back(std::make_unique<Chunk>());
   for (std::size_t j = 0; j < nchunks; ++j) {
@@ -459,8 +490,9 @@ void TbbBackend::process(const EventBatch& ev, std::size_t begin, std::size_t en
 }
 
 std::vector<BackendFigure> TbbBackend::figures() const {
-  // Only figures that do not depend on the schedule (tbb_trickle_batches:
-  // on a live input, on the batches its timing gives).
+  // Figures that do not depend on the schedule, except tbb_trickle_batches
+  // (on a live input, the batches its timing gives) and tbb_solo_batches
+  // (where it is not 0, the parallel path's work figures depend on it too).
   return {{"tbb_threads", static_cast<std::int64_t>(threads_)},
           {"tbb_path", std::string(serial_ ? "reference" : "parallel")},
           {"tbb_filter_tiles", static_cast<std::int64_t>(tiles_ ? tiles_->tiles() : 0)},
@@ -468,7 +500,8 @@ std::vector<BackendFigure> TbbBackend::figures() const {
           {"tbb_match_chunks", counters_.match_chunks},
           {"tbb_new_object_tests", counters_.new_object_tests},
           {"tbb_handoffs", counters_.handoffs},
-          {"tbb_trickle_batches", counters_.trickle_batches}};
+          {"tbb_trickle_batches", counters_.trickle_batches},
+          {"tbb_solo_batches", counters_.solo_batches}};
 }
 
 }  // namespace pltrack

@@ -25,7 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "reference/match_index.hpp"
 #include "reference/reference_backend.hpp"
+#include "tbb/contention_guard.hpp"
 #include "tbb/match_grid.hpp"
 #include "tbb/tile_filter.hpp"
 #include "tracker/backend.hpp"
@@ -76,6 +78,11 @@ struct TbbOptions {
   // small a task cost 20 times the reference's CPU at 10,000 events/s
   // (docs/tbb.md, "A trickle"). 0: always ahead.
   std::size_t trickle_events = 2048;
+  // A busy core: while the OS keeps one of the backend's threads waiting
+  // for a core, the backend runs solo, the reference's work on the calling
+  // thread (tbb/contention_guard.hpp). The source: null, the OS's figures.
+  ContentionGuardOptions guard{};
+  std::shared_ptr<ContentionSource> contention_source{};
 
   // Coarse: the only hand-over is one per read chunk (decoded and filtered
   // ahead); every microbatch and tick on the calling thread.
@@ -111,10 +118,15 @@ struct TbbCounters {
   std::uint64_t match_chunks = 0;
   std::uint64_t events_by_committer = 0;  // matched by the committer itself: schedule-dependent, not in the summary
   std::uint64_t new_object_tests = 0;
-  // Hand-overs between threads the run asked for: read chunks decoded and
+  // Hand-overs between threads the design asks for: read chunks decoded and
   // filtered ahead, match windows and per-line loops shared with helpers
-  // (each is one wake-up and one wait; independent of the schedule).
+  // (each is one wake-up and one wait; independent of the schedule; in a
+  // solo stretch the calling thread does that work itself).
   std::uint64_t handoffs = 0;
+  // Batches tracked solo (ContentionGuard): 0 on free cores. Where it is
+  // not 0, the figures of the parallel path's work (grid builds, match
+  // chunks, new-object tests) depend on where the guard switched.
+  std::uint64_t solo_batches = 0;
   // Batches the feed read and filtered on the calling thread after a small
   // one (TbbOptions::trickle_events): on a file only the end, on a live
   // input as many as its rate and timing give.
@@ -154,10 +166,15 @@ class TbbBackend final : public Backend {
   std::size_t linger_polls() const { return options_.linger_polls; }
   std::size_t trickle_events() const { return options_.trickle_events; }
   void count_trickle_batch() { ++counters_.trickle_batches; }
-  void use_verdicts(std::vector<std::uint8_t>* pass) {
-    ahead_ = pass;
-    ++counters_.handoffs;  // a batch filtered on the other thread
-  }
+  // The solo path (ContentionGuard): decided at each prepare().
+  bool solo() const { return guard_.solo(); }
+  // The calling thread works for the backend (a task on a worker).
+  void enlist() { guard_.enlist(); }
+  // The feed's batches: each is a hand-over of the design (read and
+  // filtered ahead; while solo, read on the calling thread instead), and
+  // `pass` its verdicts where it was filtered ahead.
+  void count_batch_handoff() { ++counters_.handoffs; }
+  void use_verdicts(std::vector<std::uint8_t>* pass) { ahead_ = pass; }
 
  private:
   struct Chunk;
@@ -202,6 +219,8 @@ class TbbBackend final : public Backend {
    private:
     TbbBackend& owner_;
   };
+  std::size_t chunk_size(std::size_t n) const;  // match chunks of a microbatch of n events
+  std::size_t nchunks_for(std::size_t n) const;
   void sync_grid(const TrackerCore& core, Micros t_first);
   void match_chunk(const EventBatch& ev, Chunk& c) const;
   // by_worker: a worker claimed the chunk (its published verdicts are used).
@@ -225,11 +244,15 @@ class TbbBackend final : public Backend {
   std::optional<SaeFilter> sae_;     // else
   Loop loop_{*this};
   MatchGrid grid_;
+  ContentionGuard guard_;
+  MatchIndex solo_index_;  // the solo path's match step: the reference's
+  std::vector<int> solo_matches_;
   bool have_grid_ = false;
   std::uint64_t grid_epoch_ = 0;
   std::vector<std::uint8_t> own_pass_;
   std::vector<std::uint8_t>* ahead_ = nullptr;
   const std::vector<std::uint8_t>* pass_ = nullptr;  // the current batch's verdicts
+  bool lazy_ = false;  // own_pass_ is filled microbatch by microbatch, in process()
   std::vector<std::unique_ptr<Chunk>> chunks_;
   // The window open for help_open_window(), and how many threads are in it:
   // process() closes it (nullptr) and waits for that count to reach 0 before

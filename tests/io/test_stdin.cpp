@@ -40,11 +40,11 @@ std::string q(const std::string& s) { return "'" + s + "'"; }
 // The summary without the members that differ between a file and a pipe:
 // the input's name, the timing (wall, rate, delays) and the figures of a
 // backend that count its work per microbatch (a pipe cuts the stream where
-// the bytes arrive). No std::regex: GCC 12 warns inside it under ASan.
+// the bytes arrive) or follow the machine's load (tbb_solo_batches). No std::regex: GCC 12 warns inside it under ASan.
 std::string comparable(std::string s) {
   for (const char* key : {"input", "wall_s", "events_per_s", "delay_chunks", "delay_median_ms", "delay_p99_ms",
                           "tbb_grid_builds", "tbb_match_chunks", "tbb_new_object_tests", "tbb_handoffs",
-                          "tbb_trickle_batches"}) {
+                          "tbb_trickle_batches", "tbb_solo_batches"}) {
     std::string member = "\"";  // built piecewise: GCC 12 -Wrestrict false positive on "x" + string + "y"
     member += key;
     member += "\": ";

@@ -8,5 +8,6 @@ if(TARGET pltrack_tbb)
       test_crossing.cpp
       test_parallel_loop.cpp
       test_verdict_code.cpp
+      test_contention_guard.cpp
     LIBS pltrack_tbb pltrack_pipeline pltrack_sim)
 endif()

@@ -103,12 +103,33 @@ TEST(TbbCli, DesignsGiveTheReferencesBytesAndCountTheirHandOvers) {
   EXPECT_NE(bad.err.find("--tbb-design"), std::string::npos) << bad.err;
 }
 
+// --tbb-guard off keeps the parallel path whatever the machine's load: the
+// same bytes, and no batch tracked solo; bad values and other backends fail.
+TEST(TbbCli, GuardOffStaysParallelWithTheSameBytes) {
+  test::TempDir tmp;
+  const std::string in = tmp.file("d.bin");
+  ASSERT_EQ(test::run_cli("simulate dense-64 --duration 0.5 --quiet --out " + in, tmp).code, 0);
+  ASSERT_EQ(test::run_cli("track " + in + " --backend reference --quiet --tracks " + tmp.file("t0.csv"), tmp).code, 0);
+  const auto r = test::run_cli("track " + in + " --backend tbb --threads 2 --tbb-guard off --quiet --tracks " + tmp.file("t.csv") +
+                                   " --summary " + tmp.file("s.json"),
+                               tmp);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::read_file(tmp.file("t.csv")), test::read_file(tmp.file("t0.csv")));
+  EXPECT_NE(test::read_file(tmp.file("s.json")).find("\"tbb_solo_batches\": 0"), std::string::npos);
+  for (const std::string bad : {"--backend tbb --tbb-guard maybe", "--backend reference --tbb-guard off"}) {
+    const auto b = test::run_cli("track " + in + " " + bad, tmp);
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find("--tbb-guard"), std::string::npos) << b.err;
+  }
+}
+
 TEST(TbbCli, HelpNamesTheOptions) {
   test::TempDir tmp;
   const auto r = test::run_cli("track --help", tmp);
   const std::string text = r.out + r.err;
   EXPECT_NE(text.find("--threads N"), std::string::npos) << text;
   EXPECT_NE(text.find("tbb"), std::string::npos) << text;
+  EXPECT_NE(text.find("--tbb-guard on|off"), std::string::npos) << text;
 }
 
 }  // namespace

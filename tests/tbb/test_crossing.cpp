@@ -70,6 +70,7 @@ TEST_F(TbbCrossing, BackendCommitsTheReferenceVerdicts) {
   };
   ReferenceBackend ref(test::kSensor, params);
   TbbOptions to;
+  to.guard.enabled = false;  // the parallel path, whatever the machine's load
   to.threads = 2;
   to.chunk = 7;
   to.helper_min_events = 0;  // a short microbatch, helpers all the same

@@ -18,6 +18,7 @@
 #include "tests/support/synth.hpp"
 #include "tests/support/test_data.hpp"
 #include "tests/support/tracker_run.hpp"
+#include "tests/tbb/scripted_contention.hpp"
 
 namespace pltrack {
 namespace {
@@ -30,6 +31,7 @@ test::TrackedFile run_file(const std::string& input, const std::string& backend,
                            const test::TempDir& tmp) {
   BackendOptions bo;
   bo.threads = threads;
+  bo.tbb_guard = false;  // the parallel path, whatever the machine's load
   return test::track_file(input, backend, batch, tmp, {}, bo);
 }
 
@@ -151,6 +153,7 @@ TEST(TbbIdentity, ATrickleIsReadOnTheCallingThreadWithTheSameBytes) {
   for (const Case& c : {Case{{300}, 2048}, Case{{300, 5000, 7, 1, 2047, 2048, 60000}, 2048}, Case{{300}, 0}}) {
     for (const int threads : {2, 3}) {
       TbbOptions to;
+      to.guard.enabled = false;  // the parallel path, whatever the machine's load
       to.threads = threads;
       to.trickle_events = c.trickle_events;
       auto owned = std::make_unique<TbbBackend>(sim.sensor, p, to);
@@ -172,6 +175,65 @@ TEST(TbbIdentity, ATrickleIsReadOnTheCallingThreadWithTheSameBytes) {
       EXPECT_EQ(backend.counters().trickle_batches, small) << what;
       if (c.trickle_events > 0) {
         EXPECT_GT(small, c.sizes.size() == 1 ? 100u : 5u) << what;
+      }
+    }
+  }
+}
+
+TEST(TbbIdentity, SoloStretchesGiveTheReferencesBytes) {
+  // The contention guard switches between the parallel path and the solo
+  // one (the reference's match, filtering microbatch by microbatch, no
+  // producer ahead) at batch boundaries, here on a script: contended 4
+  // batches in 8, a core free again in the others. The bytes are the
+  // reference's through the pipeline and through Tracker::push.
+  test::TempDir tmp;
+  for (const char* scenario : {"powerline-flight", "dense-64"}) {
+    const test::LoadedEvents sim = test::simulate_events(tmp, "sim.bin", scenario, 0.4, 5);
+    const Params p;
+    const auto ref = test::run_stream(sim.events, sim.sensor, p, std::make_unique<ReferenceBackend>(sim.sensor, p), 4096);
+    const std::vector<std::size_t> sizes = {3000, 300, 5000, 2500, 1, 4096};
+    const auto options = [](int threads) {
+      TbbOptions to;
+      to.threads = threads;
+      to.guard.idle_window_ns = 20'000'000;
+      auto script = std::make_shared<test::ScriptedContention>(10'000'000);
+      script->auto_step = true;  // one 10 ms period per batch
+      script->core_count = 8;
+      script->delay_share = [](int period) { return (period / 4) % 2 == 1 ? 0.9 : 0.0; };
+      script->free_cores = [](int period) { return (period / 4) % 2 == 1 ? 0.0 : 8.0; };
+      to.contention_source = script;
+      return to;
+    };
+    SizedBatches count(sim.events, sizes);
+    EventBatch b;
+    std::uint64_t batches = 0;
+    while (count.next_batch(b, 65536)) ++batches;
+    for (const int threads : {2, 3}) {
+      const std::string what = std::string(scenario) + ", threads " + std::to_string(threads);
+      {
+        auto owned = std::make_unique<TbbBackend>(sim.sensor, p, options(threads));
+        TbbBackend& backend = *owned;
+        test::Capture cap;
+        Tracker tr(sim.sensor, p, std::move(owned), &cap, 4096);
+        SizedBatches source(sim.events, sizes);
+        backend.feed(source, 65536, [&](const EventBatch& batch) { tr.push(batch); });
+        tr.finish();
+        EXPECT_TRUE(cap.labels == ref.first) << what << ", pipeline: labels differ";
+        EXPECT_TRUE(cap.tracks == ref.second) << what << ", pipeline: tracks differ";
+        EXPECT_GT(backend.counters().solo_batches, batches / 4) << what;
+        EXPECT_LT(backend.counters().solo_batches, batches * 3 / 4) << what << ", of " << batches;
+      }
+      {
+        auto owned = std::make_unique<TbbBackend>(sim.sensor, p, options(threads));
+        TbbBackend& backend = *owned;
+        test::Capture cap;
+        Tracker tr(sim.sensor, p, std::move(owned), &cap, 4096);
+        SizedBatches source(sim.events, sizes);
+        while (source.next_batch(b, 65536)) tr.push(b);
+        tr.finish();
+        EXPECT_TRUE(cap.labels == ref.first) << what << ", push: labels differ";
+        EXPECT_TRUE(cap.tracks == ref.second) << what << ", push: tracks differ";
+        EXPECT_GT(backend.counters().solo_batches, batches / 4) << what;
       }
     }
   }
@@ -200,6 +262,7 @@ TEST(TbbIdentity, CountsWithoutLabels) {
     ASSERT_GT(want.by_label[static_cast<int>(Label::Line)], 1000u);
     for (const int threads : kThreads) {
       TbbOptions to;
+      to.guard.enabled = false;  // the parallel path, whatever the machine's load
       to.threads = threads;
       to.helper_min_events = seed % 2 ? 0 : 2048;  // with and without helpers matching chunks
       Tracker got(sensor, p, std::make_unique<TbbBackend>(sensor, p, to), nullptr, batch);
@@ -230,6 +293,7 @@ TEST(TbbIdentity, SyntheticLinesManySeedsParametersAndOptions) {
     // Small tiles, cells and chunks, and grid rebuilds after every new
     // object or never: other schedules of the same verdicts.
     TbbOptions to;
+    to.guard.enabled = false;  // the parallel path, whatever the machine's load
     to.threads = kThreads[(seed / 4) % 4];
     to.tile_px = std::array{32, 5, 1, 300}[seed % 4];
     to.cell_px = std::array{16, 3, 1, 1000}[(seed / 2) % 4];
@@ -264,6 +328,7 @@ TEST(TbbIdentity, ParallelChecksOnManyLines) {
     EXPECT_GT(std::count(ref.second.begin(), ref.second.end(), '\n'), 200);
     for (const int threads : std::string(preset) == "paper" ? std::array{1, 2} : std::array{3, 8}) {
       TbbOptions to;
+      to.guard.enabled = false;  // the parallel path, whatever the machine's load
       to.threads = threads;
       to.loop_min_work = 0;
       to.helper_min_events = 0;
@@ -283,6 +348,7 @@ TEST(TbbIdentity, NewObjectsInsideMicrobatchesAreTested) {
   const EventBatch s = test::synth_stream(77, so);
   Params p;
   TbbOptions to;
+  to.guard.enabled = false;  // the parallel path, whatever the machine's load
   to.threads = 2;
   to.max_new_objects = 1000000;
   auto backend = std::make_unique<TbbBackend>(so.sensor, p, to);

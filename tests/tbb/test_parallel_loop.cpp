@@ -20,7 +20,7 @@ TEST(TbbLoop, EveryIndexOnceWithDistinctSlots) {
   // One thread runs the reference's path: no loop, the ticks on the calling thread.
   EXPECT_EQ(TbbBackend(SensorSize{64, 48}, Params{}, TbbOptions{.threads = 1}).parallel_loop(), nullptr);
   for (const int threads : {2, 3, 8}) {
-    auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads});
+    auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads, .guard = {.enabled = false}});
     ParallelLoop& loop = *backend->parallel_loop();
     ASSERT_EQ(loop.slots(), threads);
     for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{64}, std::size_t{1000}}) {
@@ -45,7 +45,7 @@ TEST(TbbLoop, EveryIndexOnceWithDistinctSlots) {
 
 TEST(TbbLoop, ABodysExceptionReachesTheCaller) {
   for (const int threads : {2, 3}) {
-    auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads});
+    auto backend = std::make_unique<TbbBackend>(SensorSize{64, 48}, Params{}, TbbOptions{.threads = threads, .guard = {.enabled = false}});
     ParallelLoop& loop = *backend->parallel_loop();
     EXPECT_THROW(loop.run(100,
                           [](int, std::size_t begin, std::size_t end) {
