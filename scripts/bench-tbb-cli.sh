@@ -19,6 +19,9 @@
 #                   in the same rounds (for before/after ratios).
 #   --opencl:       an opencl row too (this build's, when `pltrack devices`
 #                   finds a device).
+#   --busy:         a busy loop pinned to the last CPU through every round
+#                   (another process holding a core: docs/tbb.md, "A busy
+#                   core"); the round trips printed are then taken beside it.
 #   --tsv FILE:     appends one line per input and row, tab-separated: input,
 #                   backend, events, scene s, median wall s, best wall s,
 #                   median CPU s, and the per-round ratio to the reference
@@ -26,7 +29,7 @@
 #                   reads it for its targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pl=build/pltrack base="" rounds=5 threads="1 2" designs="" opencl=0 tsv=""
+pl=build/pltrack base="" rounds=5 threads="1 2" designs="" opencl=0 tsv="" busy=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --pltrack) pl="$2"; shift 2 ;;
@@ -35,15 +38,22 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift 2 ;;
     --designs) designs="$2"; shift 2 ;;
     --opencl) opencl=1; shift ;;
+    --busy) busy=1; shift ;;
     --tsv) tsv="$2"; shift 2 ;;
     --) shift; break ;;
-    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads LIST] [--designs LIST] [--opencl] [--tsv FILE] FILE..." >&2; exit 2 ;;
+    -*) echo "usage: scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads LIST] [--designs LIST] [--opencl] [--busy] [--tsv FILE] FILE..." >&2; exit 2 ;;
     *) break ;;
   esac
 done
 [ $# -gt 0 ] || { echo "bench-tbb-cli.sh: no input file" >&2; exit 2; }
 tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+hog=""
+trap 'rm -rf "$tmp"; [ -z "$hog" ] || kill "$hog" 2>/dev/null' EXIT
+if [ "$busy" = 1 ]; then
+  taskset -c "$(( $(nproc) - 1 ))" sh -c 'while :; do :; done' &
+  hog=$!
+  sleep 0.5
+fi
 median() { sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 # Each configuration: "binary|backend arguments".
 configs=("$pl|reference")
@@ -58,7 +68,7 @@ if [ -n "$base" ]; then
   configs+=("$base|reference")
   for t in $threads; do configs+=("$base|tbb --threads $t"); done
 fi
-echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads; $rounds rounds"
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads; $rounds rounds$([ "$busy" = 1 ] && echo "; a busy loop on CPU $(( $(nproc) - 1 ))")"
 # The round trip of a cache line between CPUs 0 and 1 (ns), before and after
 # each input's rounds: the tbb rows depend on it (docs/tbb.md, "Two
 # placements of the same VM"), and the host can change it during a run.

@@ -165,6 +165,15 @@ cli_args=(--pltrack "$pl" --threads "$threads" --designs "coarse fine" --opencl 
 [ -n "$baseline" ] && cli_args+=(--baseline "$baseline/pltrack")
 scripts/bench-tbb-cli.sh "${cli_args[@]}" --rounds "$rounds" "${cli_inputs[@]}" >>"$cli"
 scripts/bench-tbb-cli.sh "${cli_args[@]}" --rounds "$(( (rounds + 2) / 3 ))" "$gen4" >>"$cli"
+# The same with another process holding a core (a busy loop on the last CPU):
+# the tbb backend with every thread, as `auto` runs it, against the reference.
+busy_md="$work/busy.md" busy_tsv="$work/busy.tsv"
+: >"$busy_md"
+: >"$busy_tsv"
+if [ "$(nproc)" -ge 2 ]; then
+  scripts/bench-tbb-cli.sh --pltrack "$pl" --threads "$(nproc)" --busy --tsv "$busy_tsv" --rounds "$rounds" \
+    "$dense" "$work/flight-60s.bin" >>"$busy_md"
+fi
 "$build/bench/bench_tbb" --input "$work/flight-60s.bin" --input "$dense" --input "$gen4" \
   --repetitions "$rounds" --benchmark_enable_random_interleaving=true --benchmark_color=false >"$work/bench_tbb.log" 2>&1
 PLTRACK_DATA_DIR="$data" "$build/bench/bench_backends" --long "$dense" --batches 65536 --repetitions $((2 * rounds - 1)) \
@@ -194,6 +203,17 @@ backends_section() {
   sed -e '/^machine:/d' -e 's/^input: \(.*\); load before: \(.*\)$/\n**\1**; load before: \2/' \
       -e 's/^load after: \(.*\)$/load after: \1\n/' "$cli"
   echo
+  if [ -s "$busy_md" ]; then
+    echo "### With a busy core"
+    echo
+    echo "The same runs while a busy loop holds the last CPU (\`scripts/bench-tbb-cli.sh --busy\`): the"
+    echo "tbb backend with every thread, as \`--backend auto\` runs it, goes solo (docs/tbb.md, \"A busy"
+    echo "core\"); the round trips are taken beside the busy loop."
+    echo
+    sed -e '/^machine:/d' -e 's/^input: \(.*\); load before: \(.*\)$/\n**\1**; load before: \2/' \
+        -e 's/^load after: \(.*\)$/load after: \1\n/' "$busy_md"
+    echo
+  fi
   echo "### In one process: thread scaling and real-time factors (\`bench/bench_tbb\`)"
   echo
   echo "\`run_track\` as the command line runs it (decoding, filter, match, commit, ticks; no"
@@ -213,7 +233,8 @@ backends_section() {
   echo
   met() { awk -v a="$1" -v b="$2" 'BEGIN {print (a != "" && a + 0 >= b) ? "yes" : "no"}'; }
   # trips INPUT: the round trips printed before and after an input's rounds (the placement).
-  trips() { awk -v f="$1" 'index($0, "input: " f " ") == 1 {p = 1} p && /core-to-core round trip/ {sub(/.*core-to-core round trip: /, ""); r = r (r ? ", " : "") $0; if (++n == 2) exit} END {print r}' "$cli"; }
+  # trips INPUT [FILE]: from FILE (default: the backends' runs).
+  trips() { awk -v f="$1" 'index($0, "input: " f " ") == 1 {p = 1} p && /core-to-core round trip/ {sub(/.*core-to-core round trip: /, ""); r = r (r ? ", " : "") $0; if (++n == 2) exit} END {print r}' "${2:-$cli}"; }
   local t2="tbb --threads $(nproc)" in m lo wa wd wf oa od auto
   auto=$("$pl" track "$work/flight-6s.bin" --quiet --summary /dev/stdout 2>/dev/null | sed -n 's/.*"backend": "\([a-z]*\)".*/\1/p')
   echo "| target | input | measured (this run): median of the per-round ratios (lowest round) | core-to-core round trip before, after | met |"
@@ -226,6 +247,12 @@ backends_section() {
     [ -f "$in" ] || continue
     lo=$(tsv_field "$in" "$t2" 11)
     echo "| \`--backend auto\` (here: ${auto:-?}, the tbb row) never slower than the reference beyond noise (lowest round >= 0.95x) | $(basename "$in") | lowest round ${lo:-?}x | $(trips "$in") | $(met "$lo" 0.95) |"
+  done
+  for in in "$dense" "$work/flight-60s.bin"; do
+    [ -s "$busy_tsv" ] || break
+    m=$(awk -F'\t' -v i="$in" -v b="$t2" '$1 == i && $2 == b {print $8}' "$busy_tsv")
+    lo=$(awk -F'\t' -v i="$in" -v b="$t2" '$1 == i && $2 == b {print $11}' "$busy_tsv")
+    echo "| tbb with every thread ($(nproc)) while a busy loop holds a core: never slower than the reference beyond noise (median >= 0.95x) | $(basename "$in") | ${m:-?}x (${lo:-?}x) | $(trips "$in" "$busy_md") (beside the busy loop) | $(met "$m" 0.95) |"
   done
   wa=$(tsv_field "$work/apriltag.bin" opencl 8) wd=$(tsv_field "$dense" opencl 8) wf=$(tsv_field "$work/flight-60s.bin" opencl 8)
   oa=$(awk -F'|' '$2 ~ /apriltag/ {gsub(/ /, "", $7); print $7}' "$work/bench_backends.log" | head -1)
