@@ -16,8 +16,11 @@ namespace fs = std::filesystem;
 
 // The summary without what differs between two runs of one recording:
 // the input's path as given and the timing members.
+// Without the timing, the input's name, and the tbb backend's figures that
+// follow the machine's load (docs/tbb.md, "A busy core").
 std::string deterministic(std::string s) {
-  for (const char* key : {"\"input\": ", "\"wall_s\": ", "\"events_per_s\": "}) {
+  for (const char* key : {"\"input\": ", "\"wall_s\": ", "\"events_per_s\": ", "\"tbb_solo_batches\": ",
+                          "\"tbb_grid_builds\": ", "\"tbb_match_chunks\": ", "\"tbb_new_object_tests\": "}) {
     const auto at = s.find(key);
     if (at == std::string::npos) continue;
     auto end = s.find(", \"", at);

@@ -31,8 +31,13 @@ TEXT = ("1744227144.732712 219 244 0\n"
         "1744227144.733713 345 259 1\n"
         "1744227145.000000 10 20 0\n")
 
-# Measurements, not results: everything else in a summary is deterministic.
+# Measurements, not results: everything else in a summary is deterministic,
+# except the tbb backend's figures that follow the machine's load: the
+# batches it tracked solo while other work held the cores, and where there
+# were any, the parallel path's work counts (docs/tbb.md, "A busy core").
 TIMING = ("wall_s", "events_per_s")
+SOLO = "tbb_solo_batches"
+PARALLEL_WORK = ("tbb_grid_builds", "tbb_match_chunks", "tbb_new_object_tests")
 
 
 def cli(*args):
@@ -53,8 +58,10 @@ def labels_csv(labels):
     return "index,label,object\n" + "".join("%d,%s,%d\n" % (i, l, o) for i, (l, o) in enumerate(labels.tolist()))
 
 
-def deterministic(summary):
-    return {k: v for k, v in summary.items() if k not in TIMING}
+def deterministic(a, b):
+    """Two summaries without what may differ between runs of the same input."""
+    drop = TIMING + (SOLO,) + (PARALLEL_WORK if a.get(SOLO, 0) or b.get(SOLO, 0) else ())
+    return tuple({k: v for k, v in s.items() if k not in drop} for s in (a, b))
 
 
 class Tmp(unittest.TestCase):
@@ -203,7 +210,7 @@ class Track(Tmp):
         self.assertGreater(len(r.tracks), 10, "the simulated flight has lines to track")
         self.assertEqual(csv_rows(r.tracks), self.cli_tracks)
         self.assertEqual(labels_csv(r.labels), self.cli_labels)
-        self.assertEqual(deterministic(r.summary), deterministic(self.cli_summary))
+        self.assertEqual(*deterministic(r.summary, self.cli_summary))
 
     def test_array_gives_the_same_tracks(self):
         ev = pltrack.read(self.stream)
