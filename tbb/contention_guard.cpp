@@ -181,16 +181,20 @@ ContentionGuard::ContentionGuard(int threads, const ContentionGuardOptions& opti
       on_(options_.enabled && threads >= 2 && threads <= source_->cores()) {
   if (!on_) return;
   // Solo from the start if the threads running now (the least of 3 looks,
-  // past a passing kernel thread; this one not counted) leave fewer free
-  // cores than half the helpers need.
+  // past a passing kernel thread) leave fewer free cores than half the
+  // helpers need.
+  if (cores_free(3) == 0) enter_solo(source_->now_ns());
+}
+
+int ContentionGuard::cores_free(int looks) {
   std::uint64_t others = ContentionSource::kUnknown;
-  for (int look = 0; look < 3; ++look) {
+  for (int look = 0; look < looks; ++look) {
     const std::uint64_t r = source_->runnable_now();
-    if (r == ContentionSource::kUnknown) return;
-    others = std::min(others, r - std::min<std::uint64_t>(r, 1));
+    if (r == ContentionSource::kUnknown) return -1;
+    others = std::min(others, r - std::min<std::uint64_t>(r, 1));  // this thread not counted
   }
   const double free_cores = static_cast<double>(source_->cores()) - 1.0 - static_cast<double>(others);
-  if (free_cores < options_.min_free_share * helpers_) enter_solo(source_->now_ns());
+  return free_cores >= options_.min_free_share * helpers_ ? 1 : 0;
 }
 
 double ContentionGuard::delay_share(std::uint64_t elapsed) {
@@ -210,6 +214,7 @@ void ContentionGuard::enter_solo(std::uint64_t now) {
   solo_len_ = std::min(options_.max_solo_ns, 2 * solo_len_);
   window_start_ = now;
   window_idle_ = source_->idle_ns();
+  free_looks_ = 0;
   ++to_solo_;
 }
 
@@ -234,7 +239,17 @@ void ContentionGuard::at_batch() {
   period_start_ = now;
   if (solo_) {
     // Alone on its core the tracking thread's delay says nothing about the
-    // other cores: their idle time does, or else the stretch's end.
+    // other cores: the threads running beside it do (free in 3 periods in
+    // a row: a thread that passed at the start costs 30 ms, not a window),
+    // their idle time does, or else the stretch's end.
+    if (cores_free(1) == 1) {
+      if (++free_looks_ >= 3) {
+        leave_solo();
+        return;
+      }
+    } else {
+      free_looks_ = 0;
+    }
     if (window_idle_ == ContentionSource::kUnknown) {
       if (now >= solo_until_) leave_solo();
       return;

@@ -16,8 +16,9 @@
 //   /proc/thread-self/schedstat, second field): near zero on free cores,
 //   a large share of the elapsed time as soon as two runnable threads
 //   share one;
-// - on the solo path, the idle time of the machine's cores (/proc/stat):
-//   a core has become free again.
+// - on the solo path, the threads running beside the tracking thread
+//   (procs_running, in 3 periods in a row) or the idle time of the
+//   machine's cores (/proc/stat): a core has become free again.
 // Where a figure is missing the guard does without it: no delay, it never
 // leaves the parallel path; no idle time, it tries the parallel path again
 // after a stretch that doubles while the contention lasts.
@@ -106,7 +107,7 @@ struct ContentionGuardOptions {
   // least idle_window_ns, the machine's cores were idle for min_free_share
   // of the time of the cores the helpers would use. Without idle figures:
   // after first_solo_ns, doubling while contention lasts.
-  std::uint64_t idle_window_ns = 100'000'000;  // /proc/stat counts in 10 ms ticks
+  std::uint64_t idle_window_ns = 50'000'000;  // /proc/stat counts in 10 ms ticks: +-20 %
   double min_free_share = 0.5;
   std::uint64_t first_solo_ns = 200'000'000;
   std::uint64_t max_solo_ns = 3'200'000'000;
@@ -118,8 +119,9 @@ struct ContentionGuardOptions {
 // parallel path: solo once two periods in a row show contention, or one
 // with twice the limit, or the first after a solo stretch (a probe); the
 // first period of a run (the workers' start) counts only with twice the
-// limit. On the solo path: parallel again once a core is free (or, without
-// idle figures, after the stretch).
+// limit. On the solo path: parallel again once a core is free: 3 periods in
+// a row whose look finds the cores free, or an idle window (or, without
+// either figure, after the stretch).
 class ContentionGuard {
  public:
   // threads: the parallel path's (the tracking thread and its helpers).
@@ -136,6 +138,9 @@ class ContentionGuard {
 
  private:
   void enter_solo(std::uint64_t now);
+  // Whether the threads running now (the least of `looks`) leave the free
+  // cores half the helpers need: 1, 0, or -1 where unknown.
+  int cores_free(int looks);
   void leave_solo();
   // The share of `elapsed` the k-th most delayed thread waited for a core.
   double delay_share(std::uint64_t elapsed);
@@ -150,7 +155,8 @@ class ContentionGuard {
   const bool on_;
   std::vector<std::uint64_t> delays_;
   bool started_ = false, warming_ = true, solo_ = false, probing_ = false;
-  int strikes_ = 0;  // contended parallel periods in a row
+  int strikes_ = 0;     // contended parallel periods in a row
+  int free_looks_ = 0;  // solo periods in a row whose look found the cores free
   std::uint64_t period_start_ = 0, solo_until_ = 0, solo_len_ = 0;
   std::uint64_t window_start_ = 0, window_idle_ = 0;  // the solo stretch's idle window
   std::uint64_t to_solo_ = 0;

@@ -21,8 +21,10 @@ class ScriptedContention final : public ContentionSource {
   std::uint64_t t = 0;
   bool auto_step = false;  // every now_ns() first moves the clock one step on
   int threads = 2, delayed_threads = 1, core_count = 2;
-  std::uint64_t runnable = 1;
-  std::vector<std::uint64_t> runnable_looks;  // given one after the other, before `runnable`
+  // Threads running now: runnable_looks one after the other, then
+  // `runnable` if not 0, else this thread and those the free cores leave.
+  std::uint64_t runnable = 0;
+  std::vector<std::uint64_t> runnable_looks;
   bool idle_known = true;
   std::function<double(int)> delay_share = [](int) { return 0.0; };
   std::function<double(int)> free_cores = [](int) { return 1.0; };
@@ -41,7 +43,9 @@ class ScriptedContention final : public ContentionSource {
   std::uint64_t idle_ns() override { return idle_known ? static_cast<std::uint64_t>(integral(free_cores, 0, t)) : kUnknown; }
   std::uint64_t runnable_now() override {
     if (look_ < runnable_looks.size()) return runnable_looks[look_++];
-    return runnable;
+    if (runnable != 0) return runnable;
+    const double others = static_cast<double>(core_count) - 1.0 - free_cores(static_cast<int>(t / step));
+    return 1 + static_cast<std::uint64_t>(std::max(0.0, others + 0.5));
   }
   int cores() override { return core_count; }
 

@@ -54,7 +54,7 @@ TEST(ContentionGuard, TwoContendedPeriodsOrOneAtTwiceTheLimitGoSolo) {
   {  // 30 %: the second period in a row decides
     auto s = std::make_shared<ScriptedContention>(10 * kMs);
     s->delay_share = [](int period) { return period >= 5 ? 0.30 : 0.0; };
-    s->free_cores = [](int) { return 0.0; };
+    s->free_cores = [](int period) { return period >= 5 ? 0.0 : 1.0; };
     ContentionGuard guard(2, {}, s);
     const auto solo = run_batches(guard, *s, 12);
     // at_batch k (k >= 1) judges period k - 1; periods 5 and 6 are contended.
@@ -69,7 +69,7 @@ TEST(ContentionGuard, TwoContendedPeriodsOrOneAtTwiceTheLimitGoSolo) {
   {  // 60 %: at once
     auto s = std::make_shared<ScriptedContention>(10 * kMs);
     s->delay_share = [](int period) { return period >= 5 ? 0.60 : 0.0; };
-    s->free_cores = [](int) { return 0.0; };
+    s->free_cores = [](int period) { return period >= 5 ? 0.0 : 1.0; };
     ContentionGuard guard(2, {}, s);
     const auto solo = run_batches(guard, *s, 12);
     for (int k = 0; k < 12; ++k) EXPECT_EQ(solo[static_cast<std::size_t>(k)], k >= 6) << "batch " << k;
@@ -88,13 +88,13 @@ TEST(ContentionGuard, BackToParallelOnceACoreIsFreeAndAProbeDecidesAtOnce) {
   EXPECT_FALSE(solo[3]);
   EXPECT_TRUE(solo[4]);
   EXPECT_TRUE(solo[29]);
-  // Idle windows of 100 ms (10 periods) from the switch: the first with a
-  // free core half the time ends at 44 (34 had 40 ms of idle time).
+  // The looks find the core free from period 30: the third in a row is at 32
+  // (before the idle window that ends at 34).
   int back = -1;
   for (int k = 30; k < 60 && back < 0; ++k) {
     if (!solo[static_cast<std::size_t>(k)]) back = k;
   }
-  EXPECT_EQ(back, 44);
+  EXPECT_EQ(back, 32);
   for (int k = back; k <= 60; ++k) EXPECT_FALSE(solo[static_cast<std::size_t>(k)]) << "batch " << k;
   EXPECT_TRUE(solo[61]) << "the contention is back: the first contended period decides";
   EXPECT_EQ(guard.switches_to_solo(), 2u);
@@ -124,10 +124,23 @@ TEST(ContentionGuard, BusyCoresAtTheStartStartSolo) {
   EXPECT_TRUE(ContentionGuard(8, {}, eight).solo());
 }
 
+TEST(ContentionGuard, AThreadPassingAtTheStartCostsThreePeriods) {
+  // The looks at the start found another thread; it has gone by the first
+  // period: three periods in a row with the core free end the solo stretch.
+  auto s = std::make_shared<ScriptedContention>(10 * kMs);
+  s->runnable_looks = {2, 2, 2};
+  ContentionGuard guard(2, {}, s);
+  EXPECT_TRUE(guard.solo());
+  const auto solo = run_batches(guard, *s, 20);
+  EXPECT_TRUE(solo[2]);
+  for (int k = 3; k < 20; ++k) EXPECT_FALSE(solo[static_cast<std::size_t>(k)]) << "batch " << k;
+}
+
 TEST(ContentionGuard, WithoutIdleFiguresTheStretchDoubles) {
   auto s = std::make_shared<ScriptedContention>(10 * kMs);
   s->delay_share = [](int) { return 0.60; };
   s->idle_known = false;
+  s->runnable = 2;  // the looks never find the core free: only the stretch ends
   ContentionGuardOptions o;
   o.first_solo_ns = 50 * kMs;
   o.max_solo_ns = 200 * kMs;
@@ -160,7 +173,7 @@ TEST(ContentionGuard, HalfTheHelpersMustWait) {
     s->threads = 8;
     s->delayed_threads = delayed;
     s->delay_share = [](int period) { return period >= 2 ? 0.9 : 0.0; };
-    s->free_cores = [](int) { return 0.0; };
+    s->free_cores = [](int period) { return period >= 2 ? 0.0 : 7.0; };
     ContentionGuard guard(8, {}, s);
     EXPECT_EQ(count_solo(run_batches(guard, *s, 20)) > 0, delayed >= 4) << delayed << " delayed threads of 8";
   }
