@@ -43,10 +43,12 @@ bool read_proc_stat(std::string& text) {
   return !text.empty();
 }
 
-long own_tid() {
-  thread_local const long tid = static_cast<long>(::gettid());
-  return tid;
-}
+// A system call each time (about 0.2 us here, once per helper task), not a
+// thread_local: TBB's workers are detached threads that glibc gives the
+// stacks (and static TLS) of exited ones, and ThreadSanitizer, blind to that
+// hand-over inside the uninstrumented libtbb, reported a thread_local read on
+// a worker as a race with an earlier worker's start (CI's TSan stage).
+long own_tid() { return static_cast<long>(::gettid()); }
 #endif
 
 }  // namespace

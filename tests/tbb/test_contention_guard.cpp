@@ -245,8 +245,14 @@ TEST(SchedstatSource, SeesTwoThreadsSharingACore) {
   ASSERT_EQ(delays.size(), 2u);
   // Each spun 200 ms on a shared core: together they waited about 200 ms.
   EXPECT_GT(delays[0] + delays[1], 60 * kMs) << delays[0] << " + " << delays[1] << " ns";
-  // The descriptor of a thread that has exited is dropped.
+  // The descriptor of a thread that has exited is dropped. join() returns
+  // when the kernel clears the thread's id, a little before its /proc entry
+  // goes (longer on a loaded machine), so look again for a while.
   source.delays_since_last(delays);
+  for (int i = 0; i < 200 && delays.size() != 1u; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    source.delays_since_last(delays);
+  }
   EXPECT_EQ(delays.size(), 1u);
 }
 
