@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #if defined(__linux__)
 #include <pthread.h>
 #include <sched.h>
+#include <unistd.h>
 #endif
 
 namespace pltrack {
@@ -256,23 +259,28 @@ TEST(SchedstatSource, SeesTwoThreadsSharingACore) {
   EXPECT_EQ(delays.size(), 1u);
 }
 
+// The machine's idle time as /proc/stat gives it (idle + iowait, in ns).
+std::uint64_t proc_stat_idle_ns() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  std::uint64_t f[5] = {};
+  in >> cpu >> f[0] >> f[1] >> f[2] >> f[3] >> f[4];
+  if (!in || cpu != "cpu") return ContentionSource::kUnknown;
+  return (f[3] + f[4]) * (1'000'000'000ull / static_cast<std::uint64_t>(::sysconf(_SC_CLK_TCK)));
+}
+
 TEST(SchedstatSource, CountsIdleTimeAndRunnableThreads) {
   SchedstatSource source;
-  const std::uint64_t idle0 = source.idle_ns();
-  if (idle0 == ContentionSource::kUnknown) GTEST_SKIP() << "no /proc/stat";
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const std::uint64_t idle1 = source.idle_ns();
-  ASSERT_NE(idle1, ContentionSource::kUnknown);
-  EXPECT_GE(idle1, idle0);
-  // Idle time grows (the count is in 10 ms ticks).
-  // and this thread sleeps: some core is idle soon (the count is in 10 ms
-  // ticks; a machine busy with other tests may need a while).
-  std::uint64_t idle2 = idle1;
-  for (int i = 0; i < 100 && idle2 == idle0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    idle2 = source.idle_ns();
-  }
-  EXPECT_GT(idle2, idle0);
+  const std::uint64_t before = proc_stat_idle_ns();
+  const std::uint64_t idle = source.idle_ns();
+  const std::uint64_t after = proc_stat_idle_ns();
+  if (idle == ContentionSource::kUnknown || before == ContentionSource::kUnknown) GTEST_SKIP() << "no /proc/stat";
+  // /proc/stat's idle and iowait fields, read between two reads of them
+  // (the machine's idleness itself is not up to the test: a loaded machine
+  // may have none for seconds).
+  EXPECT_GE(idle, before);
+  EXPECT_LE(idle, after);
+  EXPECT_GE(source.idle_ns(), idle) << "never goes back";
   const std::uint64_t r = source.runnable_now();
   ASSERT_NE(r, ContentionSource::kUnknown);
   EXPECT_GE(r, 1u) << "this thread runs";
