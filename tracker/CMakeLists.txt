@@ -26,6 +26,7 @@ add_library(pltrack_tracker
   extensions/id_handover.cpp
   extensions/birth_join.cpp
   extensions/motion_model.cpp
+  extensions/stall.cpp
 )
 target_include_directories(pltrack_tracker PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_tracker PUBLIC pltrack_core Eigen3::Eigen Threads::Threads)

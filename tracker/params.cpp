@@ -106,6 +106,15 @@ const std::vector<Entry>& entries() {
       {"motion_max_turn_deg", &Params::motion_max_turn_deg, "... a predicted turn beyond this keeps the plane fit", kAngle, true},
       {"motion_max_shift_px", &Params::motion_max_shift_px, "... a predicted shift from the plane's prediction beyond this keeps the plane fit", kLength, true},
       {"motion_min_t", &Params::motion_min_t, "... a rotation or acceleration term smaller than this many standard errors is left out (0: kept)", kLength, true},
+      {"motion_reanchor_px", &Params::motion_reanchor_px, "... where the recent events lie on average this far across from the plane's prediction, speed and position come from the newest events alone (0: off)", kLength, true},
+      {"motion_reanchor_recent_us", &Params::motion_reanchor_recent_us, "... the recent events: those of this last time before the newest", kTime, true},
+      {"motion_reanchor_fit_us", &Params::motion_reanchor_fit_us, "... the newest events then fitted: those of this last time", kTime, true},
+      {"motion_reanchor_min_events", &Params::motion_reanchor_min_events, "... the test needs this many recent events", {1, 1e9}, true},
+      {"stall_share", &Params::stall_share, "extension: a moving line whose recent events are fewer than this share of its rate's stands at its newest events, as a hibernated one does (0: off)", {0, 1}, true},
+      {"stall_us", &Params::stall_us, "... recent: within this last time", kTime, true},
+      {"stall_min_expected", &Params::stall_min_expected, "... only where its rate predicts at least this many events there", kLength, true},
+      {"stall_newest", &Params::stall_newest, "... it stands at the mean offset of this many newest events", {1, 1e9}, true},
+      {"stall_ahead_px", &Params::stall_ahead_px, "... not where those lie this far ahead of the plane's prediction (a line falling behind an edge that speeds up)", kLength, true},
       {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
       {"bridge_crossings", &Params::bridge_crossings, "extension: the trim of an ACTIVE line bridges the gap where a line with an ID crosses it (both drop the events there)", kAny, true},
       {"flank_px", &Params::flank_px, "... unmatched events up to this far beyond a line's band count as its flanks (centre_correction, clutter_max_flank, init_retry_us, hibernated_max_flank)", kPositive, true},
@@ -220,6 +229,10 @@ Params preset_params(std::string_view name) {
     p.motion_rotation = true;
     p.motion_acceleration = true;
     p.motion_min_t = 5.0;
+    // Sharp changes of speed and stops (reversals, a drone holding a cable
+    // in view): the newest events say where the line is.
+    p.motion_reanchor_px = 0.6;
+    p.stall_share = 0.25;
     // Clutter: texture lined up by chance is a chain of blobs, a line's
     // events cover its whole length.
     p.init_min_occupancy = 0.85;

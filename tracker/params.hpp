@@ -107,6 +107,29 @@ struct Params {
   double motion_max_turn_deg = 10.0;    // a larger predicted turn keeps the plane fit
   double motion_max_shift_px = 20.0;    // a larger predicted shift from the plane keeps the plane fit
   double motion_min_t = 0.0;            // a term below this many standard errors is left out (0: kept)
+  // ... and where the events of the last motion_reanchor_recent_us (at
+  // least motion_reanchor_min_events) lie on average more than
+  // motion_reanchor_px across from the plane's prediction (a sharp change of
+  // speed, which a fit over 50 ms follows late), the line's speed and
+  // position come from its events of the last motion_reanchor_fit_us alone.
+  // 0: off.
+  double motion_reanchor_px = 0.0;
+  Micros motion_reanchor_recent_us = 2000;
+  Micros motion_reanchor_fit_us = 5000;
+  int motion_reanchor_min_events = 30;
+  // Lines that stop (tracker/extensions/stall.hpp: the turn of a reversal;
+  // an edge fires in proportion to its speed and not at all while it
+  // stands): a moving line whose events of the last stall_us are fewer than
+  // stall_share of what its rate over its events predicts (at least
+  // stall_min_expected events), its newest stall_newest events not
+  // stall_ahead_px ahead of the plane (a line falling behind), stands at the
+  // offset of those newest events, speed 0; a hibernated line stands there
+  // too (spec: at its centroid). 0: off.
+  double stall_share = 0.0;
+  Micros stall_us = 3000;
+  double stall_min_expected = 30.0;
+  int stall_newest = 20;
+  double stall_ahead_px = 0.5;
   // Clutter rejection at initialization: an INITIALIZING line whose
   // connected run has fewer non-empty bins than this fraction of its bins
   // is deleted instead of becoming ACTIVE. A line's events cover its whole

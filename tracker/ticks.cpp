@@ -95,6 +95,8 @@ void TrackerCore::refresh(Micros now) {
     if (l.dirty && l.events.size() >= 3) {
       l.fit = fit_plane(l.events.moments(), params_.degenerate_normal_xy);
       ext_.adjust_fit(l, now);
+    } else {
+      ext_.adjust_idle(l, now);
     }
     l.dirty = false;
     if (params_.hibernation && l.state != LineState::Initializing) {

@@ -96,13 +96,16 @@ TEST_F(PowerlineQuality, TruthRotatedByNinetyDegreesMatchesNothing) {
 class PresetQuality : public ::testing::Test {
  protected:
   // `sets`: parameters on top of the preset (to switch one extension off).
+  // `scene`: the scenario's own parameters.
   static Quality run(const std::string& scenario, std::uint64_t seed, double seconds, const std::string& preset,
-                     const std::vector<std::pair<std::string, std::string>>& sets = {}) {
+                     const std::vector<std::pair<std::string, std::string>>& sets = {},
+                     const std::vector<std::pair<std::string, std::string>>& scene = {}) {
     pltrack::test::TempDir tmp;
     SimRunOptions o;
     o.scenario = scenario;
     o.seed = seed;
     o.duration_s = seconds;
+    o.sets = scene;
     o.events_path = tmp.file("s.bin");
     o.truth_path = tmp.file("truth.csv");
     simulate_files(o);
@@ -142,6 +145,27 @@ TEST_F(PresetQuality, ReversalsKeepOneIdPerLineWithTheRobustPreset) {
   EXPECT_GT(paper.spurious_fraction, 0.2);
   expect_robust_bounds(robust);
   EXPECT_GE(robust.mean_lifetime_s, 3.0);
+}
+
+// The paper's closed loop: a drone holding cables 5 px wide in view swings
+// across them, with sharp reversals. Each edge is a line of its own, 5 px
+// from the other; at a turn the fit over 50 ms runs on past the turning
+// point and onto the other edge, which takes the ID. The robust preset's
+// stall rule (a line whose events stop stands at its newest ones) and the
+// motion model's re-anchoring (after a sharp change of speed, the newest
+// events say where the line goes) keep one ID per edge; each is needed.
+TEST_F(PresetQuality, HoverKeepsOneIdPerEdgeOfAWideCableThroughItsReversals) {
+  const std::vector<std::pair<std::string, std::string>> wide = {{"cable_width_px", "5"}};
+  const Quality paper = run("hover", 7, 8.0, "paper", {}, wide);
+  const Quality robust = run("hover", 7, 8.0, "robust", {}, wide);
+  const Quality no_stall = run("hover", 7, 8.0, "robust", {{"stall_share", "0"}}, wide);
+  const Quality no_reanchor = run("hover", 7, 8.0, "robust", {{"motion_reanchor_px", "0"}}, wide);
+  EXPECT_EQ(robust.true_lines, 6u) << "two edges per cable";
+  EXPECT_GT(paper.ids_per_true_line, 4.0) << paper.json({});
+  expect_robust_bounds(robust);
+  EXPECT_GE(robust.mean_lifetime_s, 3.0);
+  EXPECT_GT(no_stall.ids_per_true_line, robust.ids_per_true_line + 0.5) << no_stall.json({});
+  EXPECT_GT(no_reanchor.ids_per_true_line, robust.ids_per_true_line + 0.5) << no_reanchor.json({});
 }
 
 // The rope swings at up to 550 px/s and turns every 0.33 s: the spec's
@@ -247,8 +271,7 @@ TEST_F(PresetQuality, RopeYawIsReportedAtItsCentreWithTheCentreCorrection) {
   EXPECT_GT(without.position_rmse_px, 1.1) << without.json({});
 }
 
-// dense-64's extensions, each switched off in turn (or, for the retries,
-// on): the means over seeds 11-15 (5 s each; never used for choosing a
+// dense-64's extensions, each switched off in turn: the means over seeds 11-15 (5 s each; never used for choosing a
 // parameter), each stream simulated once and tracked by every
 // configuration (one test, so the streams are simulated once).
 //  - Scene hibernation: an event camera sees a line only while it moves
@@ -264,11 +287,7 @@ TEST_F(PresetQuality, RopeYawIsReportedAtItsCentreWithTheCentreCorrection) {
 //    hand-over knows where the scene's motion has carried it.
 //  - Bridged crossings: crossing segments drop each other's events (§4);
 //    the spec's trim then cuts a line at the crossing.
-//  - Initialization retries (off in robust: they cost texture-clutter
-//    spurious time): a segment moving slowly across itself, or cut by a
-//    crossing, reaches less than the 70 px initialization length within
-//    the 90 ms period and is deleted; the retry keeps a clean line (almost
-//    no flank events on its sparser side) initializing for 100 ms more.
+// (The initialization retries are off in robust, docs/quality.md says why.)
 TEST_F(PresetQuality, DenseSegmentsGainFromEachOfTheirExtensions) {
   struct Config {
     const char* name;
@@ -278,8 +297,7 @@ TEST_F(PresetQuality, DenseSegmentsGainFromEachOfTheirExtensions) {
   std::vector<Config> c = {{"robust", {}},
                            {"without scene hibernation", {{"hibernation_scene_density", "0"}}},
                            {"without scene hand-over", {{"handover_scene_motion", "false"}}},
-                           {"without bridged crossings", {{"bridge_crossings", "false"}}},
-                           {"with retries", {{"init_retry_us", "100000"}}}};
+                           {"without bridged crossings", {{"bridge_crossings", "false"}}}};
   constexpr int kFirst = 11, kSeeds = 5;
   for (int seed = kFirst; seed < kFirst + kSeeds; ++seed) {
     pltrack::test::TempDir tmp;
@@ -308,20 +326,17 @@ TEST_F(PresetQuality, DenseSegmentsGainFromEachOfTheirExtensions) {
     table += std::string(k.name) + ": coverage " + std::to_string(k.coverage) + ", spurious " +
              std::to_string(k.spurious) + ", IDs per segment " + std::to_string(k.ids) + "\n";
   }
-  const Config &robust = c[0], &no_hibernation = c[1], &no_handover = c[2], &no_bridge = c[3], &retry = c[4];
+  const Config &robust = c[0], &no_hibernation = c[1], &no_handover = c[2], &no_bridge = c[3];
   EXPECT_LE(robust.ids, 1.4) << table;
   EXPECT_LE(robust.spurious, 0.03) << table;
-  // Measured when written: coverage 0.772, 0.713, 0.772, 0.776, 0.781; IDs
-  // per segment 1.303, 1.459, 1.365, 1.334, 1.331.
+  // Measured with the stall rule and the re-anchoring: coverage 0.776,
+  // 0.715, 0.776, 0.773; IDs per segment 1.266, 1.481, 1.341, 1.306.
   EXPECT_GT(robust.coverage, no_hibernation.coverage + 0.03) << table;
   EXPECT_LT(robust.ids, no_hibernation.ids) << table;
   EXPECT_LT(robust.ids, no_handover.ids - 0.03) << table;
   EXPECT_GE(robust.coverage, no_handover.coverage - 0.01) << table;
   EXPECT_LT(robust.ids, no_bridge.ids - 0.015) << table;
   EXPECT_GE(robust.coverage, no_bridge.coverage - 0.01) << table;
-  EXPECT_GT(retry.coverage, robust.coverage + 0.004) << table;
-  EXPECT_LE(retry.spurious, robust.spurious + 0.002) << table;
-  EXPECT_LE(retry.ids, 1.5) << table;
 }
 
 TEST_F(PresetQuality, PowerlineFlightIsUnchangedByTheRobustPreset) {

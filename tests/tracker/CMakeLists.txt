@@ -21,6 +21,7 @@ pltrack_add_test(test_tracker
     extensions/test_id_handover.cpp
     extensions/test_birth_join.cpp
     extensions/test_motion_model.cpp
+    extensions/test_stall.cpp
   LIBS pltrack_pipeline pltrack_sim)
 
 # Decoding ahead on a thread (tracker/read_ahead.hpp): small, so that the

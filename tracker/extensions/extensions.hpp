@@ -8,7 +8,8 @@
 //
 // The hooks, in the order of the data's path:
 //   commit       on_unmatched_event, on_line_event, birth_join
-//   refresh      adjust_fit, hibernation_density
+//   refresh      adjust_fit (a refit line), adjust_idle (the others),
+//                hibernation_density
 //   check        begin_check; per line (may run in parallel: const):
 //                vetoes_activation, retries_initialization, bridges_crossings,
 //                bridged_run, ends_hibernation; then on_line_deleted,
@@ -30,6 +31,7 @@
 #include "tracker/extensions/occupancy.hpp"
 #include "tracker/extensions/scene_hibernation.hpp"
 #include "tracker/extensions/scene_motion.hpp"
+#include "tracker/extensions/stall.hpp"
 #include "tracker/extensions/texture_under.hpp"
 #include "tracker/line_merge.hpp"
 #include "tracker/line_scratch.hpp"
@@ -59,8 +61,27 @@ class Extensions {
   // --- geometry refresh (spec §7) ---
   // After a plane fit at tick `now`.
   void adjust_fit(Line& l, Micros now) const {
+    if (stall_.on()) {
+      // A hibernated line whose events are dense enough to tell stands where
+      // its newest events are (the spec: at the centroid of its events, which
+      // lags behind its edge; a sparse line keeps that).
+      if (l.state == LineState::Hibernated) {
+        if (dense_enough(l.events, stall_)) l.fit = stand_at_newest(l.fit, l.events, now, stall_);
+        return;
+      }
+      if (l.state == LineState::Active && stalled(l.fit, l.events, now, stall_)) {
+        l.fit = stand_at_newest(l.fit, l.events, now, stall_);
+        return;
+      }
+    }
     if (motion_.on() && l.state != LineState::Hibernated) {
       l.fit = predict_motion(l.fit, l.events, now + p_.refit_interval_us / 2, motion_);
+    }
+  }
+  // A line without new events since the last refresh (its fit stays).
+  void adjust_idle(Line& l, Micros now) const {
+    if (stall_.on() && l.state == LineState::Active && !l.events.empty() && stalled(l.fit, l.events, now, stall_)) {
+      l.fit = stand_at_newest(l.fit, l.events, now, stall_);
     }
   }
   // The hibernation switch's density threshold for `l` at `now`.
@@ -108,6 +129,7 @@ class Extensions {
   CentreRule centre_;
   CrossingRule crossings_;
   MotionModel motion_;
+  StallRule stall_;
   bool scene_on_ = false;  // some rule reads the scene's motion
   SceneMotion scene_;
   IdHandover handover_;

@@ -47,6 +47,52 @@ bool solve_copy(const double A[4][4], const double b[4], int k, double z[4]) {
   return solve(a2, b2, k, z);
 }
 
+// A line left behind by a sharp change of speed (reanchor_px): where the
+// recent events lie on average more than reanchor_px across from the
+// plane's prediction at their times (after the model's rotation term), the
+// model's c + v tau is fitted again to the newest events alone and its
+// acceleration dropped. The plane, not the model, is the reference: the
+// acceleration term follows a smooth brake, but overshoots a kink.
+void reanchor(const EventSet& events, const PlaneFit& fit, double ux, double uy, double w, const MotionModel& model,
+              double& c, double& v, double& a) {
+  const Micros origin = events.origin();
+  const Micros newest = events.newest_t();
+  const double v_plane = fit.vx * ux + fit.vy * uy;
+  struct Term {
+    double off, tau;
+  };
+  // Offsets after the rotation term, newest first.
+  auto term = [&](const PointEvent& e) {
+    const double rx = e.x - fit.gx, ry = e.y - fit.gy;
+    const double tau = ms_since(e.t, origin) - fit.gt_ms;
+    return Term{ux * rx + uy * ry - w * tau * (fit.dx * rx + fit.dy * ry), tau};
+  };
+  int n = 0;
+  double lag = 0;
+  const PointEvent* const b = events.begin();
+  const PointEvent* q = events.end();
+  for (; q > b && q[-1].t > newest - model.reanchor_recent_us; --q) {
+    const Term t = term(q[-1]);
+    lag += t.off - v_plane * t.tau;
+    ++n;
+  }
+  if (n < model.reanchor_min_events || !(std::fabs(lag / n) > model.reanchor_px)) return;
+  double s1 = 0, st = 0, stt = 0, so = 0, sto = 0;
+  for (q = events.end(); q > b && q[-1].t > newest - model.reanchor_fit_us; --q) {
+    const Term t = term(q[-1]);
+    s1 += 1;
+    st += t.tau;
+    stt += t.tau * t.tau;
+    so += t.off;
+    sto += t.tau * t.off;
+  }
+  const double det = s1 * stt - st * st;
+  if (!(det > 1e-9 * s1 * s1)) return;
+  v = (s1 * sto - st * so) / det;
+  c = (so - v * st) / s1;
+  a = 0;
+}
+
 }  // namespace
 
 MotionModel MotionModel::from(const Params& p) {
@@ -58,6 +104,10 @@ MotionModel MotionModel::from(const Params& p) {
   m.max_turn_rad = p.motion_max_turn_deg * (std::numbers::pi / 180.0);
   m.max_shift_px = p.motion_max_shift_px;
   m.min_t = p.motion_min_t;
+  m.reanchor_px = p.motion_reanchor_px;
+  m.reanchor_recent_us = p.motion_reanchor_recent_us;
+  m.reanchor_fit_us = p.motion_reanchor_fit_us;
+  m.reanchor_min_events = p.motion_reanchor_min_events;
   return m;
 }
 
@@ -124,9 +174,10 @@ PlaneFit predict_motion(const PlaneFit& fit, const EventSet& events, Micros at, 
       for (int i = 0; i < kk; ++i) z[map[i]] = z2[i];
     }
   }
-  const double tp = ms_since(at, origin) - fit.gt_ms;
   const double w = k_rot >= 0 ? z[k_rot] : 0.0;
-  const double a = k_acc >= 0 ? z[k_acc] : 0.0;
+  double a = k_acc >= 0 ? z[k_acc] : 0.0;
+  if (model.reanchor_px > 0) reanchor(events, fit, ux, uy, w, model, z[0], z[1], a);
+  const double tp = ms_since(at, origin) - fit.gt_ms;
   const double offset = z[0] + z[1] * tp + a * tp * tp;  // across the plane's line, at the centroid's position along it
   const double plane_offset = (fit.vx * ux + fit.vy * uy) * tp;
   const double turn = w * tp;  // rad, counter-clockwise

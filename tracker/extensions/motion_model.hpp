@@ -1,7 +1,7 @@
 // Extension beyond the spec (docs/algorithm.md, "Presets"): a motion model
 // (parameters motion_rotation, motion_acceleration, motion_min_events,
 // motion_min_span_us, motion_max_turn_deg, motion_max_shift_px,
-// motion_min_t)
+// motion_min_t, motion_reanchor_*)
 // for lines that turn or change speed. The spec's plane fit in (x, y, t)
 // models a line that translates at a constant speed; a line that rotates
 // (a camera roll) or decelerates into a reversal leaves that plane within
@@ -34,6 +34,15 @@ struct MotionModel {
   double max_turn_rad = 0.2;   // a predicted turn larger than this: the plane fit stays
   double max_shift_px = 20;    // a predicted offset from the plane's prediction larger than this: the plane fit stays
   double min_t = 0;            // a term with |estimate| below this many standard errors is left out (0: all kept)
+  // A line left behind by a sharp change of speed (a fit over 50 ms
+  // follows it late): where the events of the last reanchor_recent_us (at
+  // least reanchor_min_events) lie on average more than reanchor_px across
+  // from the plane's prediction (after the rotation term), c + v tau is
+  // fitted to the events of the last reanchor_fit_us alone (0: off).
+  double reanchor_px = 0;
+  Micros reanchor_recent_us = 2000;
+  Micros reanchor_fit_us = 5000;
+  int reanchor_min_events = 30;
   bool on() const { return rotation || acceleration; }
   static MotionModel from(const Params& p);
 };

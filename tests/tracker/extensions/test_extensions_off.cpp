@@ -30,6 +30,13 @@ TEST(ExtensionsOff, EveryHookIsTheSpecsBehaviourWithThePaperPreset) {
   EXPECT_EQ(fit.fit.gx, before.fit.gx);
   EXPECT_EQ(fit.fit.vx, before.fit.vx);
   EXPECT_EQ(fit.fit.dx, before.fit.dx);
+  Line idle = lines[0];
+  ext.adjust_idle(idle, 80000);
+  EXPECT_EQ(idle.fit.gx, before.fit.gx);
+  EXPECT_EQ(idle.fit.vx, before.fit.vx);
+  Line hib = lines[1];
+  ext.adjust_fit(hib, 20000);
+  EXPECT_EQ(hib.fit.gx, lines[1].fit.gx) << "a hibernated line stands at its centroid";
   EXPECT_EQ(ext.hibernation_density(lines[0], 20000), p.hibernation_density);
 
   LineScratch s;

@@ -93,5 +93,74 @@ TEST(MotionModel, InsignificantTermsAreLeftOut) {
               0.0, 0.05);
 }
 
+// Events of the same 300 px line, not turning, at offset off(t) (t in ms)
+// across itself, every 2 ms from t0 to t1.
+template <class Offset>
+EventSet line_at(double theta, Offset off, int t0, int t1) {
+  EventSet ev(0);
+  for (int tm = t0; tm <= t1; tm += 2) {
+    const double o = off(tm);
+    const double cx = 173 - o * std::sin(theta), cy = 130 + o * std::cos(theta);
+    for (int s = -150; s <= 150; ++s) {
+      ev.push_back({static_cast<Micros>(tm) * 1000, static_cast<std::int16_t>(std::lround(cx + s * std::cos(theta))),
+                    static_cast<std::int16_t>(std::lround(cy + s * std::sin(theta)))});
+    }
+  }
+  return ev;
+}
+
+TEST(MotionModel, ReanchorsOnTheNewestEventsAfterASharpReversal) {
+  // 500 px/s, then at 40 ms -500 px/s at once (the hover scenario's sharp
+  // reversals): the fit over 50 ms, acceleration and all, still points the
+  // old way; the newest 10 ms of events say where the line goes.
+  const auto off = [](double t) { return t <= 40 ? 0.5 * t : 20.0 - 0.5 * (t - 40); };
+  const EventSet ev = line_at(1.2, off, 0, 50);
+  const PlaneFit plane = fit_plane(ev.moments(), 1e-6);
+  const Micros at = 52500;
+  const double o = off(52.5);
+  const double tx = 173 - o * std::sin(1.2), ty = 130 + o * std::cos(1.2);
+  MotionModel acc;
+  acc.acceleration = true;
+  acc.min_t = 5;
+  EXPECT_GT(offset_to(predict_motion(plane, ev, at, acc), at, tx, ty), 2.0) << "the model follows late";
+  MotionModel re = acc;
+  re.reanchor_px = 0.6;
+  const PlaneFit moved = predict_motion(plane, ev, at, re);
+  EXPECT_LT(offset_to(moved, at, tx, ty), 0.5);
+  const double nxy = std::sqrt(moved.nx * moved.nx + moved.ny * moved.ny);
+  const double speed = (moved.vx * moved.nx + moved.vy * moved.ny) / nxy;
+  const double truth = -0.5 * (std::cos(1.2) * plane.ny - std::sin(1.2) * plane.nx) / nxy;  // -0.5 px/ms along the fit's normal
+  EXPECT_NEAR(speed, truth, 0.1);
+}
+
+TEST(MotionModel, ReanchoringLeavesALineAtConstantSpeedAsItIs) {
+  const EventSet ev = moving_line(0.7, 0.0, 0.3, 0.0);
+  const PlaneFit plane = fit_plane(ev.moments(), 1e-6);
+  MotionModel acc;
+  acc.acceleration = true;
+  acc.min_t = 5;
+  MotionModel re = acc;
+  re.reanchor_px = 0.6;
+  const PlaneFit a = predict_motion(plane, ev, 52500, acc), b = predict_motion(plane, ev, 52500, re);
+  EXPECT_EQ(a.gx, b.gx);
+  EXPECT_EQ(a.gy, b.gy);
+  EXPECT_EQ(a.vx, b.vx);
+}
+
+TEST(MotionModel, AReanchoredBrakingLineIsPredictedAsWell) {
+  // Braking into a reversal (the acceleration term's case): the newest
+  // events lag the plane, the line is fitted on them, and lands as close.
+  const EventSet ev = moving_line(1.2, 0.0, 0.5, -0.005);
+  const PlaneFit plane = fit_plane(ev.moments(), 1e-6);
+  const Micros at = 52500;
+  const double off = 0.5 * 52.5 - 0.005 * 52.5 * 52.5;
+  const double tx = 173 - off * std::sin(1.2), ty = 130 + off * std::cos(1.2);
+  MotionModel re;
+  re.acceleration = true;
+  re.min_t = 5;
+  re.reanchor_px = 0.6;
+  EXPECT_LT(offset_to(predict_motion(plane, ev, at, re), at, tx, ty), 0.3);
+}
+
 }  // namespace
 }  // namespace pltrack
