@@ -69,10 +69,7 @@ class Extensions {
         if (dense_enough(l.events, stall_)) l.fit = stand_at_newest(l.fit, l.events, now, stall_);
         return;
       }
-      if (l.state == LineState::Active && stalled(l.fit, l.events, now, stall_)) {
-        l.fit = stand_at_newest(l.fit, l.events, now, stall_);
-        return;
-      }
+      if (stands_still(l, now)) return;
     }
     if (motion_.on() && l.state != LineState::Hibernated) {
       l.fit = predict_motion(l.fit, l.events, now + p_.refit_interval_us / 2, motion_);
@@ -80,9 +77,7 @@ class Extensions {
   }
   // A line without new events since the last refresh (its fit stays).
   void adjust_idle(Line& l, Micros now) const {
-    if (stall_.on() && l.state == LineState::Active && !l.events.empty() && stalled(l.fit, l.events, now, stall_)) {
-      l.fit = stand_at_newest(l.fit, l.events, now, stall_);
-    }
+    if (stall_.on()) stands_still(l, now);
   }
   // The hibernation switch's density threshold for `l` at `now`.
   double hibernation_density(const Line& l, Micros now) const { return pltrack::hibernation_density(l, now, p_, scene_); }
@@ -122,6 +117,13 @@ class Extensions {
   Point2 reported_midpoint(const Line& l, const Point2& m) const { return pltrack::reported_midpoint(l, m); }
 
  private:
+  // An ACTIVE line whose edge stopped stands at its newest events (stall.hpp); whether it did.
+  bool stands_still(Line& l, Micros now) const {
+    if (l.state != LineState::Active || !stalled(l.fit, l.events, now, stall_)) return false;
+    l.fit = stand_at_newest(l.fit, l.events, now, stall_);
+    return true;
+  }
+
   Params p_;
   MergeRule merge_;
   FlankRule flanks_;

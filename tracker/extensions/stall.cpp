@@ -10,8 +10,8 @@ namespace pltrack {
 namespace {
 
 // The plane's unit normal in the image and the mean offset of the newest k
-// events from its line: at their own times (the plane's prediction there)
-// when `moving`, else from the line through the centroid.
+// events from its line: from the plane's prediction at their own times when
+// `at_their_times`, else from the line through the centroid.
 struct Newest {
   double ux = 0, uy = 0;
   double offset = 0;
@@ -31,8 +31,6 @@ Newest newest_offset(const PlaneFit& fit, const EventSet& events, int newest, bo
   n.offset = sum / static_cast<double>(k);
   return n;
 }
-
-
 
 // Events the set's rate predicts in the rule's window (0: too short a span to tell).
 double expected_events(const EventSet& events, const StallRule& rule) {
