@@ -18,7 +18,10 @@
 #   identity sweeps over every recording, scenario, path and compute-unit
 #   count, 10-20 minutes under qemu; the digests run the opencl backend on
 #   the same recordings and scenarios, and the kernel, start-up and CLI tests
-#   of test_opencl run);
+#   of test_opencl run; and the PresetQuality tests, 13 minutes under qemu:
+#   they judge the tracker's behaviour, not the architecture, and the digests
+#   of both presets on every scenario and step 4 show that aarch64 gives the
+#   same bytes);
 # PLTRACK_AARCH64_COMPARE_S: simulated seconds per scenario in step 4 (default 2).
 # Needs build/pltrack (x86-64; scripts/build.sh builds it if missing).
 set -euo pipefail
@@ -42,7 +45,7 @@ echo "test-aarch64: none ($(( $(date +%s) - start )) s so far)"
 echo "test-aarch64: the aarch64 test suite under qemu (OpenCL on an arm64 PoCL)"
 # The guest environment only (qemu's QEMU_SET_ENV): host processes keep theirs.
 export "$(scripts/pocl-arm64.sh "$a64/pocl-arm64" --env)"
-exclude="${PLTRACK_AARCH64_EXCLUDE-OpenClIdentity\.(EverySharedRecording|SimulatedScenarios|EveryPath|EveryComputeUnit|AprilTagNeedsFew)}"
+exclude="${PLTRACK_AARCH64_EXCLUDE-OpenClIdentity\.(EverySharedRecording|SimulatedScenarios|EveryPath|EveryComputeUnit|AprilTagNeedsFew)|PresetQuality\.}"
 ctest_args=(--output-on-failure -j "$(nproc)")
 [ -z "${PLTRACK_AARCH64_TESTS:-}" ] || ctest_args+=(-R "$PLTRACK_AARCH64_TESTS")
 [ -z "$exclude" ] || ctest_args+=(-E "$exclude")

@@ -37,6 +37,7 @@ run_stage() {
   local name=$1
   shift
   header "$name"
+  local t0=$SECONDS
   mkdir -p "$LOGS"
   local log="$LOGS/$name.log"
   "$@" 2>&1 | tee "$log"
@@ -56,7 +57,7 @@ run_stage() {
   else
     failed=$((failed + 1))
   fi
-  echo "test.sh: stage $name: exit $rc"
+  echo "test.sh: stage $name: exit $rc ($((SECONDS - t0)) s)"
   return 0
 }
 
