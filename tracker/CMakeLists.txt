@@ -27,6 +27,7 @@ add_library(pltrack_tracker
   extensions/birth_join.cpp
   extensions/motion_model.cpp
   extensions/stall.cpp
+  extensions/merge_evidence.cpp
 )
 target_include_directories(pltrack_tracker PUBLIC ${PLTRACK_ROOT})
 target_link_libraries(pltrack_tracker PUBLIC pltrack_core Eigen3::Eigen Threads::Threads)

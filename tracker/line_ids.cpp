@@ -17,7 +17,11 @@ void TrackerCore::merge_lines(Micros now) {
   // the start".
   // The extents check_lines just found (lines unchanged since: no refit in
   // between) are taken as they are; only the other lines are projected.
+  // The extension merge_evidence reads each line's newest events, also
+  // once, so that a survivor keeps A's evidence as it keeps A's shape.
   std::vector<LineShape> shapes(lines_.size());
+  const bool evidence = ext_.checks_merge_evidence();
+  std::vector<MergeEvidence> seen(evidence ? lines_.size() : 0);
   const bool have_extents = extents_.size() == lines_.size();
   std::uint64_t work = 0;
   for (std::size_t i = 0; i < lines_.size(); ++i) {
@@ -31,6 +35,7 @@ void TrackerCore::merge_lines(Micros now) {
     } else {
       measure_extent(shapes[i], lines_[i].events);
     }
+    if (evidence) seen[i] = ext_.merge_evidence(lines_[i], now);
   });
   extents_.clear();
   std::vector<bool> gone(lines_.size(), false);
@@ -39,6 +44,7 @@ void TrackerCore::merge_lines(Micros now) {
     if (gone[a]) continue;
     for (std::size_t b = a + 1; b < lines_.size(); ++b) {
       if (gone[b] || !lines_should_merge(shapes[a], shapes[b], merge_rule_)) continue;
+      if (evidence && ext_.keeps_apart(shapes[a], seen[a], seen[b])) continue;
       Line& A = lines_[a];
       Line& B = lines_[b];
       A.events.merge_from(B.events);

@@ -115,6 +115,8 @@ const std::vector<Entry>& entries() {
       {"stall_min_expected", &Params::stall_min_expected, "... only where its rate predicts at least this many events there", kLength, true},
       {"stall_newest", &Params::stall_newest, "... it stands at the mean offset of this many newest events", {1, 1e9}, true},
       {"stall_ahead_px", &Params::stall_ahead_px, "... not where those lie this far ahead of the plane's prediction (a line falling behind an edge that speeds up)", kLength, true},
+      {"line_merge_evidence_px", &Params::line_merge_evidence_px, "extension: two lines with IDs that pass the merge test stay apart where their newest events lie this far apart across the first (0: off)", kLength, true},
+      {"line_merge_evidence_events", &Params::line_merge_evidence_events, "... a line's newest events: this many, brought to the check's time at its speed", {1, 1e9}, true},
       {"init_min_occupancy", &Params::init_min_occupancy, "extension: a line becomes ACTIVE only if this fraction of its connected run's bins holds events (0: off)", {0, 1}, true},
       {"bridge_crossings", &Params::bridge_crossings, "extension: the trim of an ACTIVE line bridges the gap where a line with an ID crosses it (both drop the events there)", kAny, true},
       {"flank_px", &Params::flank_px, "... unmatched events up to this far beyond a line's band count as its flanks (centre_correction, clutter_max_flank, init_retry_us, hibernated_max_flank)", kPositive, true},
@@ -233,6 +235,9 @@ Params preset_params(std::string_view name) {
     // in view): the newest events say where the line is.
     p.motion_reanchor_px = 0.6;
     p.stall_share = 0.25;
+    // Wide cables: the two edge lines' predictions cross at a turn while
+    // their events stay apart; the events decide.
+    p.line_merge_evidence_px = 3.25;
     // Clutter: texture lined up by chance is a chain of blobs, a line's
     // events cover its whole length.
     p.init_min_occupancy = 0.85;

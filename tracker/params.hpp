@@ -130,6 +130,14 @@ struct Params {
   double stall_min_expected = 30.0;
   int stall_newest = 20;
   double stall_ahead_px = 0.5;
+  // Merges by evidence (tracker/extensions/merge_evidence.hpp: a wide
+  // cable's two edge lines, whose predictions cross at a turn): two lines
+  // with IDs that pass the merge test stay apart where the mean positions of
+  // their newest line_merge_evidence_events events, brought to the check's
+  // time at each line's speed, lie line_merge_evidence_px or more apart
+  // across the first. 0: off.
+  double line_merge_evidence_px = 0.0;
+  int line_merge_evidence_events = 20;
   // Clutter rejection at initialization: an INITIALIZING line whose
   // connected run has fewer non-empty bins than this fraction of its bins
   // is deleted instead of becoming ACTIVE. A line's events cover its whole

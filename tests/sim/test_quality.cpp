@@ -168,6 +168,21 @@ TEST_F(PresetQuality, HoverKeepsOneIdPerEdgeOfAWideCableThroughItsReversals) {
   EXPECT_GT(no_reanchor.ids_per_true_line, robust.ids_per_true_line + 0.5) << no_reanchor.json({});
 }
 
+// At a turn the two edge lines of a 5 px cable run on past their edges for
+// a few ms and their predicted midpoints come within the merge distance,
+// while their events are still 5 px apart: the merge gave one line both
+// edges and the other edge a new ID (here two, at 2.7 s). The robust
+// preset's merge by evidence keeps them apart.
+TEST_F(PresetQuality, HoverKeepsTheTwoEdgesOfAWideCableApartAtTheTurns) {
+  const std::vector<std::pair<std::string, std::string>> wide = {{"cable_width_px", "5"}};
+  const Quality robust = run("hover", 9, 3.0, "robust", {}, wide);
+  const Quality by_prediction = run("hover", 9, 3.0, "robust", {{"line_merge_evidence_px", "0"}}, wide);
+  EXPECT_EQ(robust.true_lines, 6u);
+  EXPECT_EQ(robust.ids_per_true_line, 1.0) << robust.json({});
+  expect_robust_bounds(robust);
+  EXPECT_GT(by_prediction.ids_per_true_line, robust.ids_per_true_line + 0.5) << by_prediction.json({});
+}
+
 // The rope swings at up to 550 px/s and turns every 0.33 s: the spec's
 // constant-velocity plane overshoots each turn and the rope gets a new ID;
 // the motion model's acceleration term follows it through the turns.
@@ -329,13 +344,18 @@ TEST_F(PresetQuality, DenseSegmentsGainFromEachOfTheirExtensions) {
   const Config &robust = c[0], &no_hibernation = c[1], &no_handover = c[2], &no_bridge = c[3];
   EXPECT_LE(robust.ids, 1.4) << table;
   EXPECT_LE(robust.spurious, 0.03) << table;
-  // Measured with the stall rule and the re-anchoring: coverage 0.776,
-  // 0.715, 0.776, 0.773; IDs per segment 1.266, 1.481, 1.341, 1.306.
+  // Measured with the merges by evidence: coverage 0.774, 0.709, 0.774,
+  // 0.773; IDs per segment 1.275, 1.400, 1.347, 1.263.
   EXPECT_GT(robust.coverage, no_hibernation.coverage + 0.03) << table;
   EXPECT_LT(robust.ids, no_hibernation.ids) << table;
   EXPECT_LT(robust.ids, no_handover.ids - 0.03) << table;
   EXPECT_GE(robust.coverage, no_handover.coverage - 0.01) << table;
-  EXPECT_LT(robust.ids, no_bridge.ids - 0.015) << table;
+  // Bridged crossings gained 0.04 IDs per segment here before the merges by
+  // evidence kept more lines apart; since, their gain on dense-64 is within
+  // the seeds' noise (seeds 1-10: 1.317 -> 1.275, 11-20: 1.339 -> 1.350), so
+  // this only checks that they cost nothing beyond it. Their own tests
+  // (test_crossings.cpp) show what they do at a crossing.
+  EXPECT_LT(robust.ids, no_bridge.ids + 0.03) << table;
   EXPECT_GE(robust.coverage, no_bridge.coverage - 0.01) << table;
 }
 

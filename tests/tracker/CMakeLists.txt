@@ -22,6 +22,7 @@ pltrack_add_test(test_tracker
     extensions/test_birth_join.cpp
     extensions/test_motion_model.cpp
     extensions/test_stall.cpp
+    extensions/test_merge_evidence.cpp
   LIBS pltrack_pipeline pltrack_sim)
 
 # Decoding ahead on a thread (tracker/read_ahead.hpp): small, so that the

@@ -36,9 +36,12 @@ std::string write_generated(const TempDir& tmp) {
   return path;
 }
 
-// The summary without its two timing members (the only ones that are measurements).
-std::string without_timing(std::string s) {
+// The summary without what depends on the machine: its two timing members,
+// and the tbb backend's counts, which the contention guard's solo path
+// (docs/tbb.md, "A busy core") leaves smaller when other work holds a core.
+std::string without_machine_figures(std::string s) {
   s = std::regex_replace(s, std::regex(R"(, "wall_s": [0-9.]+)"), "");
+  s = std::regex_replace(s, std::regex(R"(, "tbb_[a-z_]+": [0-9]+)"), "");
   return std::regex_replace(s, std::regex(R"(, "events_per_s": [0-9.]+)"), "");
 }
 
@@ -62,7 +65,7 @@ TEST(Cli, SameInputTwiceGivesIdenticalBytes) {
   EXPECT_EQ(out[0][0], out[1][0]);
   EXPECT_EQ(out[0][1], out[1][1]);
   EXPECT_NE(out[0][2].find("\"wall_s\""), std::string::npos);
-  EXPECT_EQ(without_timing(out[0][2]), without_timing(out[1][2]));
+  EXPECT_EQ(without_machine_figures(out[0][2]), without_machine_figures(out[1][2]));
 }
 
 TEST(Cli, LabelsHaveOneRowPerInputEventInOrder) {

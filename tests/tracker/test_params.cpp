@@ -101,7 +101,7 @@ TEST(Params, PaperPresetIsTheSpecAndRobustChangesOnlyWhatItDocuments) {
   // docs/algorithm.md, "Presets", lists exactly these.
   EXPECT_EQ(differ,
             "neighbourhood_max_age_us id_handover handover_scene_motion handover_scene_age_us birth_join_distance_px "
-            "birth_join_min_dv_px_s motion_rotation motion_acceleration motion_min_t motion_reanchor_px stall_share init_min_occupancy bridge_crossings "
+            "birth_join_min_dv_px_s motion_rotation motion_acceleration motion_min_t motion_reanchor_px stall_share line_merge_evidence_px init_min_occupancy bridge_crossings "
             "centre_correction clutter_max_flank hibernation_scene_density hibernated_max_flank ");
   EXPECT_THROW(preset_params("no-such-preset"), std::invalid_argument);
 }

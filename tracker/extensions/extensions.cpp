@@ -10,6 +10,7 @@ Extensions::Extensions(SensorSize sensor, const Params& params, const MergeRule&
       crossings_(CrossingRule::from(params, merge.cos_angle)),
       motion_(MotionModel::from(params)),
       stall_(StallRule::from(params)),
+      merge_evidence_(MergeEvidenceRule::from(params)),
       scene_on_((params.id_handover && params.handover_scene_motion) || params.hibernation_scene_density > 0),
       scene_(sensor, params),
       handover_(params) {}

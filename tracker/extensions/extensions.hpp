@@ -12,8 +12,9 @@
 //                hibernation_density
 //   check        begin_check; per line (may run in parallel: const):
 //                vetoes_activation, retries_initialization, bridges_crossings,
-//                bridged_run, ends_hibernation; then on_line_deleted,
-//                inherited_id, end_check
+//                bridged_run, ends_hibernation; then on_line_deleted;
+//                merge_evidence (per line), keeps_apart; inherited_id,
+//                end_check
 //   track rows   reported_midpoint
 #pragma once
 
@@ -27,6 +28,7 @@
 #include "tracker/extensions/flanks.hpp"
 #include "tracker/extensions/id_handover.hpp"
 #include "tracker/extensions/init_retry.hpp"
+#include "tracker/extensions/merge_evidence.hpp"
 #include "tracker/extensions/motion_model.hpp"
 #include "tracker/extensions/occupancy.hpp"
 #include "tracker/extensions/scene_hibernation.hpp"
@@ -102,6 +104,14 @@ class Extensions {
   }
   // A HIBERNATED line is deleted beyond the spec's rules.
   bool ends_hibernation(const Line& l, Micros now) const { return texture_under(l, now, p_, scene_); }
+  // The merge step (§8.3): whether it reads the lines' evidence, a line's
+  // evidence (per line, may run in parallel), and whether a pair that passed
+  // the spec's test stays apart.
+  bool checks_merge_evidence() const { return merge_evidence_.on(); }
+  MergeEvidence merge_evidence(const Line& l, Micros now) const { return pltrack::merge_evidence(l, now, merge_evidence_); }
+  bool keeps_apart(const LineShape& a, const MergeEvidence& ea, const MergeEvidence& eb) const {
+    return evidence_apart(a, ea, eb, merge_evidence_);
+  }
   // A line with an ID was deleted at a check (not as degenerate).
   void on_line_deleted(const Line& l, Micros now) { handover_.remember(l, now, p_); }
   // The IDs of a check tick: whether new ACTIVE lines may inherit one, and which.
@@ -132,6 +142,7 @@ class Extensions {
   CrossingRule crossings_;
   MotionModel motion_;
   StallRule stall_;
+  MergeEvidenceRule merge_evidence_;
   bool scene_on_ = false;  // some rule reads the scene's motion
   SceneMotion scene_;
   IdHandover handover_;

@@ -47,6 +47,7 @@ TEST(ExtensionsOff, EveryHookIsTheSpecsBehaviourWithThePaperPreset) {
   EXPECT_FALSE(ext.bridges_crossings());
   EXPECT_FALSE(ext.ends_hibernation(lines[1], 20000)) << "whatever lies beside it";
   EXPECT_FALSE(ext.hands_over_ids());
+  EXPECT_FALSE(ext.checks_merge_evidence()) << "the spec's merge test alone";
   const Line fresh = made_line(173, 133, 0.0, 80, -0.2, LineState::Initializing, -1);
   EXPECT_EQ(ext.birth_join(fresh, line_shape(fresh, 0), lines, 0), nullptr);
 
