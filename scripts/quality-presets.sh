@@ -11,6 +11,8 @@
 #   SEEDS=3 SCENARIOS="reversal rope-yaw" JOBS=2 scripts/quality-presets.sh --print
 #   PRESETS=robust scripts/quality-presets.sh --print && scripts/quality-presets.sh --table
 #                                         # re-runs one preset, then tabulates both
+#                                         # (--table: from the evaluations under $OUT,
+#                                         # into docs/quality.md as without it)
 #   SCENARIOS="hover hover+cable_width_px=9" scripts/quality-presets.sh --print
 #                                         # a variant: the scenario's parameters
 #                                         # after "+" (simulate --set each)
@@ -34,7 +36,7 @@ SCENARIOS=${SCENARIOS:-powerline-flight rope-yaw parallel-pass texture-clutter d
 PRINT_ONLY=0
 TABLE_ONLY=0
 [ "${1:-}" = "--print" ] && PRINT_ONLY=1
-[ "${1:-}" = "--table" ] && PRINT_ONLY=1 && TABLE_ONLY=1  # only tabulates the evaluations already under $OUT
+[ "${1:-}" = "--table" ] && TABLE_ONLY=1  # only tabulates the evaluations already under $OUT
 [ -x "$PLTRACK" ] || { echo "quality-presets: $PLTRACK not found (run scripts/build.sh or set PLTRACK)" >&2; exit 1; }
 mkdir -p "$OUT"
 export PLTRACK OUT PRESETS
