@@ -216,12 +216,14 @@ void feed_pipelined(BatchSource& reader, TbbBackend& backend, std::size_t read_s
     handoff::begin_task();
     oneapi::tbb::task_group producers;
     const std::function<void()> start = [&] {
-      handoff::publish();
-      producers.run([&] {
+      // Built before publish(), started after it (as TbbBackend::share).
+      oneapi::tbb::task_handle producer = producers.defer([&] {
         const handoff::TaskScope task;
         backend.enlist();
         ahead.produce();
       });
+      handoff::publish();
+      producers.run(std::move(producer));
     };
     // After a small batch (a trickle) no worker is woken: the next batch is
     // read and filtered here (Ahead::next does it when nobody produces).

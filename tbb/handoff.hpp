@@ -5,6 +5,9 @@
 // the spawning thread wrote would be reported. These calls state the edges:
 //
 //   publish()      the thread that hands work on, before it starts the tasks
+//                  and after it built them: task_group::run(f) writes f into
+//                  oneTBB's task object after any publish() before it, so
+//                  tasks are built with task_group::defer(f) first
 //   begin_task()   first statement of every task body (before it reads its
 //                  captures: hence fixed addresses, not an object it would
 //                  have to find through them)

@@ -152,14 +152,23 @@ void TbbBackend::share(std::atomic<T*>& slot, T& window, std::size_t helpers, He
       oneapi::tbb::task_group tasks;
       try {
         with_open(slot, window, [&] {
+          // The helpers' tasks are built (their closures written into
+          // oneTBB's task objects) before publish(), and started after it:
+          // a closure written after the last publish() is a write the
+          // helper's begin_task() does not order before its reads
+          // (tbb/handoff.hpp), and TSan reported it as a race.
+          std::vector<oneapi::tbb::task_handle> started;
+          started.reserve(helpers);
           for (std::size_t h = 0; h < helpers; ++h) {
-            tasks.run([&] {
+            started.push_back(tasks.defer([&] {
               handoff::begin_task();
               enlist();
               help(window);
               handoff::end_task();
-            });
+            }));
           }
+          handoff::publish();
+          for (oneapi::tbb::task_handle& t : started) tasks.run(std::move(t));
           own();
           window.stop.store(true, std::memory_order_relaxed);
         });
