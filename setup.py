@@ -39,6 +39,11 @@ class CMakeBuild(build_ext):
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         shutil.copyfile(os.path.join(package, built[0]), target)
+        # The HDF5 reader's helper process (io/hdf5_isolated.cpp), beside the
+        # module, where the module looks for it; built where libhdf5 is.
+        helper = os.path.join(build, "libexec", "pltrack", "pltrack-hdf5-reader")
+        if os.path.exists(helper):
+            shutil.copy2(helper, os.path.join(os.path.dirname(target), "pltrack-hdf5-reader"))
 
 
 setup(

@@ -6,6 +6,7 @@
 #   lib/cmake/pltrack/                   pltrackConfig.cmake, its version file, pltrack::pltrack
 #   lib/pkgconfig/pltrack.pc
 #   share/pltrack/plot.py                what `pltrack plot` runs
+#   libexec/pltrack/pltrack-hdf5-reader  the HDF5 reader's helper process (where libhdf5 is)
 #   lib/python3/dist-packages/           the Python module (where built)
 # and the Debian packages of `cpack` (cmake/Package.cmake).
 include(CMakePackageConfigHelpers)
@@ -13,6 +14,11 @@ set(PLTRACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pltrack)
 set(PLTRACK_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/pltrack)
 
 install(TARGETS pltrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+if(TARGET pltrack-hdf5-reader)
+  # io/hdf5_isolated.cpp finds it in libexec/pltrack/ of a folder above the
+  # binary or library: the prefix, whatever the libdir.
+  install(TARGETS pltrack-hdf5-reader RUNTIME DESTINATION libexec/pltrack COMPONENT runtime)
+endif()
 install(TARGETS pltrack_lib EXPORT pltrackTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev)
 install(DIRECTORY ${PLTRACK_ROOT}/include/pltrack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)

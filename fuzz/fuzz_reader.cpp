@@ -1,7 +1,7 @@
 // libFuzzer target for one event reader, chosen at compile time with
 // -DPLTRACK_FUZZ_READER=<factory> (open_text_reader, open_binary_reader,
 // open_evt2_reader, open_evt3_reader, open_aedat4_reader, open_rosbag_reader,
-// open_hdf5_reader, open_events).
+// open_hdf5_reader, open_hdf5_pipe_reader, open_events).
 // Each input is written to a scratch file (the readers take paths) and read
 // to the end three times: strict, with drop_invalid, and with time_markers
 // (EVT 2.0 / 3.0 time words as batch times). Anything but a clean read

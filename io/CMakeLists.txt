@@ -31,8 +31,10 @@ target_link_libraries(pltrack_io PUBLIC pltrack_core PRIVATE PkgConfig::LZ4 PkgC
 # file is still recognised and gets a clear error.
 pkg_check_modules(HDF5 IMPORTED_TARGET GLOBAL hdf5)
 if(HDF5_FOUND)
-  target_sources(pltrack_io PRIVATE hdf5_reader.cpp hdf5_writer.cpp)
+  target_sources(pltrack_io PRIVATE hdf5_reader.cpp hdf5_local.cpp hdf5_isolated.cpp hdf5_writer.cpp)
   target_compile_definitions(pltrack_io PUBLIC PLTRACK_HAVE_HDF5)
+  target_link_libraries(pltrack_io PRIVATE ${CMAKE_DL_LIBS})  # dladdr: where the HDF5 reader's helper is
+  set(PLTRACK_HAVE_HDF5 ON PARENT_SCOPE)
   # Executables take Debian's static libhdf5.a where it is there: the shared
   # libhdf5 brings about 30 more libraries (curl, gnutls, krb5, ldap, ...,
   # for drivers we never use), whose loading and relocation were 6-7 ms of

@@ -20,6 +20,10 @@ std::unique_ptr<EventReader> open_hdf5_reader(const std::string& path, const Rea
   throw InputError(path + ": byte 0: an HDF5 file, but this pltrack was built without HDF5 (install libhdf5-dev and rebuild)");
 }
 
+std::unique_ptr<EventReader> open_hdf5_pipe_reader(const std::string& path, const ReaderOptions& options) {
+  return open_hdf5_reader(path, options);
+}
+
 std::unique_ptr<EventWriter> open_hdf5_writer(const std::string& path, SensorSize) {
   throw std::runtime_error(path + ": this pltrack was built without HDF5 (install libhdf5-dev and rebuild)");
 }

@@ -36,6 +36,10 @@ bool has_hdf5_signature(const std::string& head);
 
 // Throws InputError naming the file when this build has no HDF5 support.
 std::unique_ptr<EventReader> open_hdf5_reader(const std::string& path, const ReaderOptions& options);
+// The HDF5 reader's checks over the records a helper process writes
+// (io/hdf5_isolated.cpp), read from the file `records`: everything the
+// tracker's process runs for an HDF5 file. For the hdf5pipe fuzz target.
+std::unique_ptr<EventReader> open_hdf5_pipe_reader(const std::string& records, const ReaderOptions& options);
 // Throws std::runtime_error when this build has no HDF5 support.
 std::unique_ptr<EventWriter> open_hdf5_writer(const std::string& path, SensorSize sensor);
 

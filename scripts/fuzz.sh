@@ -3,8 +3,13 @@
 # into build-fuzz/ and fuzzes each for SECONDS (default 60), or for N
 # executions (--execs N: a campaign).
 #   scripts/fuzz.sh [SECONDS] | --execs N [--keep]
-#                                 targets: text binary evt2 evt3 aedat4 rosbag open
-#   FUZZ_TARGETS="hdf5" scripts/fuzz.sh 60    the HDF5 reader (not in the default list)
+#                                 targets: text binary evt2 evt3 aedat4 rosbag hdf5pipe open
+#   FUZZ_TARGETS="hdf5" scripts/fuzz.sh 60    HDF5 files through the reader and
+#                                 its helper process (not in the default list:
+#                                 about 20 inputs a second, a process each)
+#   PLTRACK_HDF5_HELPER=in-process FUZZ_TARGETS=hdf5 scripts/fuzz.sh 60
+#                                 libhdf5 itself, in the fuzzer's process
+#                                 (it crashes: docs/formats.md)
 # Each target first replays the kept corpus, fuzz/corpus/<target> (every
 # run: CI replays it under ASan + UBSan before its new fuzzing), with the
 # seeds (tiny hand-made files, fuzz/make_seeds.cpp); new inputs go to
@@ -32,9 +37,11 @@ mkdir -p "$B/obj" "$B/crashes" "$B/corpus"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 FLAGS="-std=c++20 -O1 -g -I. -Wall -Wextra $SAN"
 LIBS="-llz4 -lzstd -lbz2"
-# HDF5 through the project's reader (io/hdf5_reader.cpp, instrumented);
-# libhdf5 itself is Debian's, not instrumented: a crash inside it is found
-# (SEGV, ASan's checks of our side) but not diagnosed in its code.
+# HDF5 through the project's reader (io/hdf5_reader.cpp, instrumented),
+# which runs libhdf5 in its helper process (io/hdf5_isolated.cpp; built
+# below, instrumented as well). libhdf5 itself is Debian's, not
+# instrumented: its crashes end the helper, and the reader must turn them
+# into an InputError.
 HDF5_CFLAGS=$(pkg-config --cflags hdf5 2>/dev/null || true)
 HDF5_LIBS=$(pkg-config --libs hdf5 2>/dev/null || true)
 if [ -n "$HDF5_LIBS" ]; then
@@ -47,7 +54,9 @@ objs=()
 cmds=()
 for src in io/*.cpp; do
   # Without libhdf5 an HDF5 file gets the "built without HDF5" InputError.
-  case "$src" in io/hdf5_reader.cpp | io/hdf5_writer.cpp) [ -n "$HDF5_LIBS" ] || continue ;; esac
+  case "$src" in io/hdf5_reader.cpp | io/hdf5_local.cpp | io/hdf5_isolated.cpp | io/hdf5_writer.cpp)
+    [ -n "$HDF5_LIBS" ] || continue ;;
+  esac
   obj="$B/obj/$(basename "${src%.cpp}").o"
   objs+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] || [ -n "$(find io -name '*.hpp' -newer "$obj")" ]; then
@@ -62,15 +71,15 @@ for o in "${objs[@]}"; do [ -f "$o" ] || { echo "fuzz: failed to build $o" >&2; 
 
 declare -A FACTORY=([text]=open_text_reader [binary]=open_binary_reader [evt2]=open_evt2_reader
                     [evt3]=open_evt3_reader [aedat4]=open_aedat4_reader [rosbag]=open_rosbag_reader
-                    [hdf5]=open_hdf5_reader [open]=open_events)
+                    [hdf5]=open_hdf5_reader [hdf5pipe]=open_hdf5_pipe_reader [open]=open_events)
 declare -A DICT=([evt2]=fuzz/prophesee.dict [evt3]=fuzz/prophesee.dict [aedat4]=fuzz/aedat4.dict
-                 [rosbag]=fuzz/rosbag.dict)
+                 [rosbag]=fuzz/rosbag.dict [hdf5pipe]=fuzz/hdf5pipe.dict)
 TARGETS=()
-# hdf5 only when named (FUZZ_TARGETS=hdf5): libhdf5 on malformed files runs
-# out of memory within seconds (docs/formats.md, "HDF5"), which is libhdf5's
-# and would fail every run.
-for t in ${FUZZ_TARGETS:-text binary evt2 evt3 aedat4 rosbag open}; do
-  [ "$t" = hdf5 ] && [ -z "$HDF5_LIBS" ] && continue  # no libhdf5 here
+# hdf5pipe: what the tracker's process runs for an HDF5 file (the reader's
+# checks over the helper's records, io/hdf5_isolated.cpp), thousands of
+# inputs a second; hdf5: whole HDF5 files, libhdf5 in the helper process.
+for t in ${FUZZ_TARGETS:-text binary evt2 evt3 aedat4 rosbag hdf5pipe open}; do
+  case "$t" in hdf5 | hdf5pipe) [ -z "$HDF5_LIBS" ] && continue ;; esac  # no libhdf5 here
   TARGETS+=("$t")
 done
 for t in "${TARGETS[@]}"; do
@@ -78,6 +87,16 @@ for t in "${TARGETS[@]}"; do
     $CXX $FLAGS -fsanitize=fuzzer -DPLTRACK_FUZZ_READER="${FACTORY[$t]}" fuzz/fuzz_reader.cpp "${objs[@]}" $LIBS -o "$B/fuzz_$t"
   fi
 done
+
+# The HDF5 reader's helper process, where find_hdf5_helper() looks for it
+# from build-fuzz/fuzz_hdf5 (not a fuzzer itself: a plain ASan program).
+if [ -n "$HDF5_LIBS" ]; then
+  helper="$B/libexec/pltrack/pltrack-hdf5-reader"
+  if [ ! -x "$helper" ] || [ -n "$(find apps/hdf5_helper.cpp io -newer "$helper" -name '*.[ch]pp')" ]; then
+    mkdir -p "$(dirname "$helper")"
+    $CXX $FLAGS -fsanitize=fuzzer-no-link apps/hdf5_helper.cpp "${objs[@]}" $LIBS -o "$helper"
+  fi
+fi
 
 # Seeds: tiny hand-made files (never copies of the shared recordings).
 $CXX -std=c++20 -O1 -I. fuzz/make_seeds.cpp $LIBS -o "$B/make_seeds"
@@ -102,6 +121,12 @@ def write(name, t, x, y, p, offset=0, ms=True, attrs=True):
 write("basic.h5", [0, 5, 1000, 2500], [1, 639, 3, 4], [2, 479, 5, 6], [1, 0, 1, 0], offset=1000)
 write("bare.h5", [10, 20], [1, 2], [3, 4], [0, 1], ms=False, attrs=False)
 PY
+  # hdf5pipe: what the helper writes for those seeds, and for a file it refuses.
+  mkdir -p "$B/seeds/hdf5pipe"
+  for f in "$B"/seeds/hdf5/*.h5; do "$helper" "$f" >"$B/seeds/hdf5pipe/$(basename "$f" .h5).rec"; done
+  printf 'not an HDF5 file' >"$B/seeds/hdf5pipe/refused.h5"
+  "$helper" "$B/seeds/hdf5pipe/refused.h5" >"$B/seeds/hdf5pipe/refused.rec"
+  rm "$B/seeds/hdf5pipe/refused.h5"
 fi
 
 # One target per core at a time (FUZZ_JOBS overrides).
@@ -111,13 +136,14 @@ run_target() {
   mkdir -p "$B/corpus/$t"
   [ -n "${DICT[$t]:-}" ] && dict=(-dict="${DICT[$t]}")
   # libhdf5 leaks on many malformed files (its own allocations, not ours):
-  # leaks are not reported for that target; crashes and our errors are.
-  # It also asks malloc for absurd sizes (petabytes) from malformed metadata
-  # and copes when it gets null, as the real malloc gives: so does ASan here.
+  # leaks are not reported for that target (nor in its helper process);
+  # crashes and our errors are. It also asks malloc for absurd sizes
+  # (petabytes) from malformed metadata and copes when it gets null, as the
+  # real malloc gives: so does ASan here.
   local env=()
   if [ "$t" = hdf5 ]; then
     dict+=(-detect_leaks=0)
-    env=(ASAN_OPTIONS=allocator_may_return_null=1)
+    env=(ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0)
   fi
   local limit=(-max_total_time="$SECONDS_PER_TARGET") kept=()
   [ -n "$EXECS" ] && limit=(-runs="$EXECS")

@@ -23,4 +23,8 @@ dpkg-deb -x "$deb" "$t/root"
 "$t/root/usr/bin/pltrack" track "$t/f.bin" --quiet --tracks "$t/a.csv"
 "$build/pltrack" track "$t/f.bin" --quiet --tracks "$t/b.csv"
 cmp "$t/a.csv" "$t/b.csv" || fail "the packaged pltrack tracks differently"
+if [ -e "$build/libexec/pltrack/pltrack-hdf5-reader" ]; then
+  "$build/pltrack" convert "$t/f.bin" "$t/f.h5" 2>/dev/null
+  "$(dirname "$0")/check_hdf5_helper.sh" "$t/root/usr/libexec/pltrack/pltrack-hdf5-reader" "$t/f.h5" "$t/root/usr/bin/pltrack" info
+fi
 echo "package: ok: $(basename "$deb"), Depends: $depends"

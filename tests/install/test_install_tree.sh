@@ -29,6 +29,14 @@ if grep -rIl "$t/first" "$p" >/dev/null 2>&1; then fail "an installed file names
 ( cd "$t" && "$p/bin/pltrack" plot "$t/cli.csv" --out "$t/plot.png" ) || fail "pltrack plot from the installed tree"
 [ -s "$t/plot.png" ] || fail "pltrack plot wrote nothing"
 
+# HDF5 through the tree's own helper process (where libhdf5 was built in).
+if [ -e "$build/libexec/pltrack/pltrack-hdf5-reader" ]; then
+  "$p/bin/pltrack" convert "$t/f.bin" "$t/f.h5" 2>/dev/null
+  "$p/bin/pltrack" convert "$t/f.h5" "$t/back.bin" 2>/dev/null
+  cmp "$t/f.bin" "$t/back.bin" || fail "f.bin -> f.h5 -> back.bin differs"
+  "$src/tests/install/check_hdf5_helper.sh" "$p/libexec/pltrack/pltrack-hdf5-reader" "$t/f.h5" "$p/bin/pltrack" info
+fi
+
 # examples/embed against the moved tree.
 cmake -S "$src/examples/embed" -B "$t/embed" -DCMAKE_PREFIX_PATH="$p" >/dev/null
 cmake --build "$t/embed" >/dev/null

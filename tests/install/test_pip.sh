@@ -27,3 +27,9 @@ assert len(r.tracks) == len(rows) > 10, (len(r.tracks), len(rows))
 assert "site-packages" in pltrack.__file__, pltrack.__file__
 print("pip: ok:", pltrack.__file__)
 PY
+# HDF5 through the helper process that pip put beside the module.
+if "$cli" convert "$t/f.bin" "$t/f.h5" 2>/dev/null; then
+  pkg=$("$t/venv/bin/python" -c 'import os, pltrack; print(os.path.dirname(pltrack.__file__))')
+  "$src/tests/install/check_hdf5_helper.sh" "$pkg/pltrack-hdf5-reader" "$t/f.h5" \
+    "$t/venv/bin/python" -c 'import sys, pltrack; assert len(pltrack.track(sys.argv[1]).tracks) > 10'
+fi

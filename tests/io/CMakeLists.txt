@@ -14,6 +14,7 @@ pltrack_add_test(test_io
 if(TARGET PkgConfig::HDF5)
   # The tests build DSEC-style files with libhdf5 itself.
   target_sources(test_io PRIVATE test_hdf5.cpp)
+  add_dependencies(test_io pltrack-hdf5-reader)  # the reader's helper process
   if(PLTRACK_HDF5_STATIC_OK)
     # The same copy of libhdf5 as pltrack_io's (io/CMakeLists.txt).
     target_include_directories(test_io PRIVATE ${HDF5_INCLUDE_DIRS})

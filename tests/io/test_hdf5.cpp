@@ -5,10 +5,17 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <sys/stat.h>
+#include <sys/wait.h>
+
 #include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "io/convert.hpp"
+#include "io/hdf5_columns.hpp"
 #include "io/hdf5_format.hpp"
 #include "io/writer.hpp"
 #include "tests/io/io_test_util.hpp"
@@ -34,10 +41,11 @@ struct DsecFile {
   H5Z_filter_t extra_filter = -1;  // a filter id put into every column's pipeline
   const char* skip = nullptr;      // a column left out
   hsize_t userblock = 0;
+  hsize_t chunk = 2;               // events per HDF5 chunk
 
   void column(hid_t group, const char* name, hid_t type, const std::vector<std::int64_t>& v) const {
     if (skip && std::string(skip) == name) return;
-    const hsize_t n = v.size(), chunk = 2;
+    const hsize_t n = v.size();
     const hid_t space = H5Screate_simple(1, &n, nullptr);
     const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(plist, 1, &chunk);
@@ -257,6 +265,175 @@ TEST(Hdf5, EmptyStreamGivesAnEmptyFile) {
   const ReadResult r = read_all(d.file("empty.h5"));
   EXPECT_TRUE(r.events.empty());
   EXPECT_EQ(r.sensor, (SensorSize{640, 480}));
+}
+
+
+// ---- the helper process (io/hdf5_isolated.cpp) ----
+
+// Everything a column source gives: the header, every value (as a sum and
+// a hash), and the failure with its position, in one comparable string.
+std::string trace(const std::function<std::unique_ptr<io::Hdf5Columns>()>& open) {
+  std::string out;
+  try {
+    auto c = open();
+    const io::Hdf5Header& h = c->header();
+    out += "header " + std::to_string(h.stored.width) + "x" + std::to_string(h.stored.height) + " t_offset " +
+           std::to_string(h.t_offset) + " size " + std::to_string(h.size) + "\n";
+    io::Hdf5Chunk chunk;
+    while (c->next_chunk(chunk)) {
+      std::uint64_t hash = 1469598103934665603ull;
+      for (const auto& column : chunk) {
+        EXPECT_EQ(column.size(), chunk[0].size());
+        for (const std::int64_t v : column) hash = (hash ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+      }
+      out += "chunk " + std::to_string(chunk[0].size()) + " " + std::to_string(hash) + "\n";
+    }
+    out += "end\n";
+  } catch (const io::Hdf5Failure& f) {
+    out += "failure at " + f.where + ": " + f.what + "\n";
+  }
+  return out;
+}
+
+// Sets an environment variable for one scope (the tests that need the
+// reader itself to pick another helper).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+std::string script(TempDir& d, const std::string& name, const std::string& body) {
+  const std::string path = d.file(name);
+  write_bytes(path, "#!/bin/sh\n" + body + "\n");
+  ::chmod(path.c_str(), 0755);
+  return path;
+}
+
+// A DSEC file of n events (more than one chunk for n > 65536).
+void write_long_file(const std::string& path, std::size_t n) {
+  DsecFile f;
+  f.chunk = 8192;
+  f.t.resize(n);
+  f.x.resize(n);
+  f.y.resize(n);
+  f.p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    f.t[i] = static_cast<std::int64_t>(i / 3);
+    f.x[i] = static_cast<std::int64_t>(i % 640);
+    f.y[i] = static_cast<std::int64_t>(i % 480);
+    f.p[i] = static_cast<std::int64_t>(i % 2);
+  }
+  f.write(path);
+}
+
+TEST(Hdf5Helper, TheBuildFindsItsHelper) {
+  const std::string helper = io::find_hdf5_helper();
+  ASSERT_FALSE(helper.empty()) << "pltrack-hdf5-reader not found: libhdf5 would run in the tracker's process";
+  EXPECT_NE(helper.find("libexec/pltrack/pltrack-hdf5-reader"), std::string::npos) << helper;
+  ScopedEnv none("PLTRACK_HDF5_HELPER", "in-process");
+  EXPECT_EQ(io::find_hdf5_helper(), "");
+}
+
+// The helper gives what libhdf5 in this process gives, value for value and
+// failure for failure, on good, broken, cut and garbage files.
+TEST(Hdf5Helper, GivesWhatLibhdf5GivesInProcess) {
+  TempDir d;
+  const std::string helper = io::find_hdf5_helper();
+  ASSERT_FALSE(helper.empty());
+  std::vector<std::string> files;
+  const auto add = [&](const std::string& name, const std::function<void(DsecFile&)>& change) {
+    DsecFile f;
+    change(f);
+    f.write(d.file(name));
+    files.push_back(d.file(name));
+  };
+  add("good.h5", [](DsecFile&) {});
+  add("no_p.h5", [](DsecFile& f) { f.skip = "p"; });
+  add("short.h5", [](DsecFile& f) { f.y = {1, 2, 3}; });
+  add("float.h5", [](DsecFile& f) { f.t_type = H5T_IEEE_F64LE; });
+  add("pol.h5", [](DsecFile& f) { f.p = {1, 0, 2, 1}; });  // a value the reader refuses, not the columns
+  add("user.h5", [](DsecFile& f) { f.userblock = 512; });
+  write_long_file(d.file("long.h5"), 150000);
+  files.push_back(d.file("long.h5"));
+  const std::string whole = read_bytes(d.file("long.h5"));
+  write_bytes(d.file("cut.h5"), whole.substr(0, whole.size() / 2));
+  files.push_back(d.file("cut.h5"));
+  std::string garbage = read_bytes(d.file("good.h5"));
+  for (std::size_t i = 8; i < garbage.size(); ++i) garbage[i] = static_cast<char>(i * 37);
+  write_bytes(d.file("garbage.h5"), garbage);
+  files.push_back(d.file("garbage.h5"));
+  for (const std::string& f : files) {
+    const std::string local = trace([&] { return io::open_local_hdf5_columns(f); });
+    const std::string isolated = trace([&] { return io::open_isolated_hdf5_columns(f, helper); });
+    EXPECT_EQ(isolated, local) << f;
+  }
+  const std::string long_trace = trace([&] { return io::open_isolated_hdf5_columns(d.file("long.h5"), helper); });
+  EXPECT_NE(long_trace.find("chunk 65536"), std::string::npos) << long_trace;
+  EXPECT_NE(long_trace.find("chunk 18928"), std::string::npos) << long_trace;  // 150000 = 2 x 65536 + 18928
+}
+
+// A crash of libhdf5 ends the helper only: the reader says so, naming the
+// file and the place, and the process goes on.
+TEST(Hdf5Helper, AHelperThatCrashesIsAnErrorNamingTheFile) {
+  TempDir d;
+  const std::string helper = io::find_hdf5_helper();
+  ASSERT_FALSE(helper.empty());
+  write_long_file(d.file("long.h5"), 150000);
+  {
+    ScopedEnv env("PLTRACK_HDF5_HELPER", script(d, "segv.sh", "kill -SEGV $$"));
+    expect_read_error(d.file("long.h5"), {"byte 0", "libhdf5 crashed on this file", "signal 11", "malformed"});
+  }
+  {
+    // The first chunk (32 + 8 + 65536 x 32 bytes) through, the second cut short, then the crash.
+    ScopedEnv env("PLTRACK_HDF5_HELPER",
+                  script(d, "late.sh", "'" + helper + "' \"$1\" | head -c 2200000\nkill -SEGV $$"));
+    expect_read_error(d.file("long.h5"), {"event 65536", "libhdf5 crashed on this file"});
+  }
+  {
+    ScopedEnv env("PLTRACK_HDF5_HELPER", script(d, "oom.sh", "exit 3"));
+    expect_read_error(d.file("long.h5"), {"byte 0", "ran out of memory"});
+  }
+  {
+    ScopedEnv env("PLTRACK_HDF5_HELPER", d.file("missing-helper"));
+    expect_read_error(d.file("long.h5"), {"byte 0", "cannot start the HDF5 reader"});
+  }
+  {
+    // Another pltrack's helper (or anything else) on the other end of the pipe.
+    ScopedEnv env("PLTRACK_HDF5_HELPER", script(d, "other.sh", "printf 'not our records at all'"));
+    expect_read_error(d.file("long.h5"), {"byte 0", "sent something unexpected"});
+  }
+  // And the reader itself is whole afterwards.
+  EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 150000u);
+}
+
+// The reader stops early (a consumer that gives up): the helper, maybe
+// blocked on a full pipe, is stopped and reaped, and nothing waits.
+TEST(Hdf5Helper, AReaderClosedEarlyStopsItsHelper) {
+  TempDir d;
+  write_long_file(d.file("long.h5"), 300000);
+  for (int i = 0; i < 20; ++i) {
+    auto r = io::open_events(d.file("long.h5"));
+    EventBatch b;
+    ASSERT_TRUE(r->next_batch(b, 1000));
+  }
+  // No child left: every helper was reaped.
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
 }
 
 }  // namespace
