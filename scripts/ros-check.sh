@@ -85,7 +85,8 @@ wait_for() {  # wait_for SECONDS WHAT COMMAND...: until the command succeeds
 wait_for 60 roscore rosparam get /rosdistro || { cat "$tmp/roscore.log" >&2; exit 1; }
 "$bin/pltrack_lines_to_csv" _out:="$out" >"$tmp/csv.log" 2>&1 &
 pids+=($!)
-"$bin/pltrack_node" _topic:="$topic" >"$tmp/node.log" 2>&1 &
+# Line-buffered, so that node.log has the node's lines when it is stopped.
+stdbuf -oL -eL "$bin/pltrack_node" _topic:="$topic" >"$tmp/node.log" 2>&1 &
 node=$!
 pids+=("$node")
 subscribed() { rostopic info "$topic" 2>/dev/null | grep -q pltrack_node && rostopic info /pltrack_node/lines 2>/dev/null | grep -q pltrack_lines_to_csv; }
@@ -93,8 +94,39 @@ wait_for 60 "the node and the recorder" subscribed || { cat "$tmp/node.log" >&2;
 start=$(date +%s.%N)
 rosbag play --quiet --queue=1000000 --topics "$topic" --bags="$bag" >"$tmp/play.log" 2>&1 ||
   { cat "$tmp/play.log" >&2; echo "ros-check: rosbag play failed" >&2; exit 1; }
-done_events() { [ "$(timeout 10 rostopic echo -n 1 /pltrack_node/events 2>/dev/null | sed -n 's/^data: //p')" = "$events" ]; }
-wait_for 600 "the node to process $events events" done_events || { cat "$tmp/node.log" >&2; exit 1; }
+# Done when the node's count (latched) reaches the topic's events. A count
+# that stops short for 120 s (rosbag play has ended) fails at once, with
+# what tells a stuck node from lost messages: its count, its threads'
+# states and CPU time, a second apart.
+seen=-1 still_since=$(date +%s)
+done_events() {
+  local n
+  n=$(timeout 10 rostopic echo -n 1 /pltrack_node/events 2>/dev/null | sed -n 's/^data: //p' || true)
+  [ "$n" = "$events" ] && return 0
+  if [ "$n" != "$seen" ]; then seen=$n still_since=$(date +%s); fi
+  [ $(( $(date +%s) - still_since )) -lt 120 ] || return 2
+  return 1
+}
+node_state() {
+  echo "ros-check: the node's count stopped at ${seen:-none} of $events events; its threads (state, utime+stime ticks, wchan):" >&2
+  for _ in 1 2; do
+    for task in /proc/"$node"/task/*; do
+      echo "  $(basename "$task"): $(awk '{print $3, $14 + $15}' "$task/stat" 2>/dev/null) $(cat "$task/wchan" 2>/dev/null)" >&2
+    done
+    sleep 1
+  done
+}
+rc=0
+until done_events; do
+  rc=$?
+  if [ "$rc" -eq 2 ] || [ $(( $(date +%s) - ${start%.*} )) -ge 600 ]; then
+    node_state
+    cat "$tmp/node.log" >&2
+    echo "ros-check: timed out waiting for the node to process $events events" >&2
+    exit 1
+  fi
+  sleep 0.2
+done
 # Every LineArray the node published has reached the recorder once its count
 # stops moving (the node publishes them before it counts the events).
 last=-1
