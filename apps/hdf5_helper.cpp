@@ -14,20 +14,22 @@ namespace {
 // (metadata sizes read from the file): fail the allocation instead of taking
 // the machine's memory. The reader needs a few MiB; ASan reserves terabytes
 // of address space, so not under it.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+constexpr bool kSanitized = __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer);
+#else
+constexpr bool kSanitized = false;
+#endif
+
 void limit_memory() {
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-  return;
-#endif
-#endif
+  if (kSanitized) return;
   constexpr rlim_t kLimit = rlim_t{4} << 30;
   rlimit r{};
   if (getrlimit(RLIMIT_AS, &r) == 0 && (r.rlim_max == RLIM_INFINITY || r.rlim_max > kLimit)) {
     r.rlim_cur = kLimit;
     setrlimit(RLIMIT_AS, &r);
   }
-#endif
 }
 
 }  // namespace

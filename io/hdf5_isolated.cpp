@@ -116,6 +116,8 @@ class IsolatedColumns final : public Hdf5Columns {
     std::uint32_t tag = 0;
     if (!read_record(tag)) throw ended(where);
     if (tag == kEnd) {
+      // An end before the header's count of events would cut the file short unseen.
+      if (read_ != header_.size) unexpected(tag, where);
       // Every column came through and is checked here; how the helper ends
       // after that (libhdf5's clean-up at exit) does not change the events.
       done_ = true;

@@ -422,6 +422,35 @@ TEST(Hdf5Helper, AHelperThatCrashesIsAnErrorNamingTheFile) {
   EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 150000u);
 }
 
+// Records that end before the header's count of events are refused, not
+// read as a shorter file.
+TEST(Hdf5Helper, RecordsThatEndEarlyAreRefused) {
+  TempDir d;
+  const auto words = [](std::initializer_list<std::uint32_t> w) {
+    return std::string(reinterpret_cast<const char*>(std::data(w)), w.size() * 4);
+  };
+  const auto records = [&](std::uint32_t size) {
+    std::string r = words({0x31354850, 1, 640, 480, 0, 0, size, 0}) + words({0x4b4e4843, 2});
+    for (int column = 0; column < 3; ++column) r += words({1, 0, 2, 0});  // t, x, y: two int64 each, 1 and 2
+    r += words({0, 0, 1, 0});                                             // p: 0 and 1
+    return r + words({0x21444e45});
+  };
+  write_bytes(d.file("whole.rec"), records(2));
+  auto r = io::open_hdf5_pipe_reader(d.file("whole.rec"), {});
+  EventBatch b;
+  ASSERT_TRUE(r->next_batch(b, 100));
+  EXPECT_EQ(b.size(), 2u);
+  write_bytes(d.file("short.rec"), records(3));
+  try {
+    auto s = io::open_hdf5_pipe_reader(d.file("short.rec"), {});
+    while (s->next_batch(b, 100)) {
+    }
+    FAIL() << "records ending after 2 of 3 events were read";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("event 2: the HDF5 reader"), std::string::npos) << e.what();
+  }
+}
+
 // The reader stops early (a consumer that gives up): the helper, maybe
 // blocked on a full pipe, is stopped and reaped, and nothing waits.
 TEST(Hdf5Helper, AReaderClosedEarlyStopsItsHelper) {
