@@ -87,8 +87,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   const std::size_t batch = 1 + size % 13;  // small, varying: exercises resumption mid-vector / mid-packet
-  read_all(path, false, false, batch);
-  read_all(path, true, false, batch);
-  read_all(path, false, true, batch);
+  // PLTRACK_FUZZ_ONE_READ=1: one of the three reads per input, chosen by its
+  // size, for readers whose decoding costs far more than the checks after it
+  // (libhdf5 in a campaign of whole HDF5 files): the modes differ only in
+  // those checks, so this triples the inputs a second.
+  static const bool one_read = std::getenv("PLTRACK_FUZZ_ONE_READ") != nullptr;
+  const std::size_t mode = size % 3;
+  if (!one_read || mode == 0) read_all(path, false, false, batch);
+  if (!one_read || mode == 1) read_all(path, true, false, batch);
+  if (!one_read || mode == 2) read_all(path, false, true, batch);
   return 0;
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -420,6 +421,35 @@ TEST(Hdf5Helper, AHelperThatCrashesIsAnErrorNamingTheFile) {
   }
   // And the reader itself is whole afterwards.
   EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 150000u);
+}
+
+// Real files that crash libhdf5 (Debian's 1.10, found by the hdf5lib fuzz
+// campaign and kept in fuzz/libhdf5-crashes): through the helper each
+// is an error naming the file, and this process goes on. (A libhdf5 that no
+// longer crashes on one gives its own error: any InputError passes.)
+TEST(Hdf5Helper, FilesThatCrashLibhdf5AreErrorsNamingTheFile) {
+  ASSERT_FALSE(io::find_hdf5_helper().empty());
+  const std::filesystem::path kept = std::filesystem::path(PLTRACK_SOURCE_DIR) / "fuzz" / "libhdf5-crashes";
+  TempDir d;
+  int files = 0, crashed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kept)) {
+    ++files;
+    const std::string path = d.file("crash-" + std::to_string(files) + ".h5");
+    write_bytes(path, read_bytes(entry.path().string()));
+    try {
+      read_all(path);
+      ADD_FAILURE() << entry.path() << ": read without an error";
+    } catch (const io::InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+      crashed += msg.find("crashed") != std::string::npos;
+    }
+  }
+  EXPECT_GE(files, 1) << "no files in " << kept;
+  RecordProperty("files_that_crashed_libhdf5", crashed);
+  // The reader is whole afterwards.
+  write_long_file(d.file("long.h5"), 10000);
+  EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 10000u);
 }
 
 // Records that end before the header's count of events are refused, not
