@@ -58,7 +58,7 @@ class LocalColumns final : public Hdf5Columns {
  private:
   SensorSize stored_sensor() {
     const auto attribute = [&](const char* name) -> int {
-      if (H5Aexists(file_.get(), name) <= 0) return 0;
+      if (!found(H5Aexists(file_.get(), name), std::string("attribute ") + name)) return 0;
       h5::Handle a(H5Aopen(file_.get(), name, H5P_DEFAULT), H5Aclose);
       int v = 0;
       if (!a.valid() || H5Aread(a.get(), H5T_NATIVE_INT, &v) < 0) {
@@ -75,7 +75,8 @@ class LocalColumns final : public Hdf5Columns {
   }
 
   Micros read_t_offset() {
-    if (H5Lexists(file_.get(), "t_offset", H5P_DEFAULT) <= 0) return 0;  // DSEC always has one; others may not
+    // DSEC always has one; others may not.
+    if (!found(H5Lexists(file_.get(), "t_offset", H5P_DEFAULT), "dataset t_offset")) return 0;
     h5::Handle d(H5Dopen2(file_.get(), "t_offset", H5P_DEFAULT), H5Dclose);
     h5::Handle space(d.valid() ? H5Dget_space(d.get()) : H5I_INVALID_HID, H5Sclose);
     Micros v = 0;
@@ -89,8 +90,10 @@ class LocalColumns final : public Hdf5Columns {
   h5::Handle open_column(std::size_t column) {
     const char* name = kColumns[column];
     const std::string where = std::string("dataset ") + name;
-    // H5Lexists fails (< 0) rather than saying false when the group is missing.
-    if (H5Lexists(file_.get(), "events", H5P_DEFAULT) <= 0 || H5Lexists(file_.get(), name, H5P_DEFAULT) <= 0) {
+    // The group first: H5Lexists fails (< 0) rather than saying false for a
+    // name in a group that is missing.
+    if (!found(H5Lexists(file_.get(), "events", H5P_DEFAULT), "group events") ||
+        !found(H5Lexists(file_.get(), name, H5P_DEFAULT), where)) {
       fail(where, "missing (expected the DSEC layout: events/t, events/x, events/y, events/p)");
     }
     h5::Handle d(H5Dopen2(file_.get(), name, H5P_DEFAULT), H5Dclose);
@@ -128,6 +131,13 @@ class LocalColumns final : public Hdf5Columns {
                         ", which this libhdf5 does not have (repack it with gzip: h5repack -f GZIP=4 in.h5 out.h5)");
       }
     }
+  }
+
+  // An H5Lexists / H5Aexists result: a failed lookup (< 0: libhdf5 out of
+  // memory, a corrupt name index) is an error of its own, not "missing".
+  static bool found(htri_t result, const std::string& where) {
+    if (result < 0) fail(where, "cannot be looked up (" + h5::last_error() + ")");
+    return result > 0;
   }
 
   h5::Handle file_;
