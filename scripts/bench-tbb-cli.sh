@@ -9,6 +9,11 @@
 # few seconds apart: the host's load changes less within a round than
 # between rounds), the real-time factor (seconds of scene per second of
 # wall time, by the median wall), with the load average before and after.
+# A row "reference again" runs the reference a second time in every round:
+# its ratios to the first say how far two identical runs differ here (on
+# the project's 2-vCPU VMs the lowest of 15 rounds was 0.71-0.84x on
+# AprilTag), the noise floor the other rows are judged against. Each round
+# starts one row later than the round before.
 #
 #   scripts/bench-tbb-cli.sh [--pltrack BIN] [--baseline BIN] [--rounds N] [--threads "1 2"]
 #                            [--designs "coarse fine"] [--opencl] [--tsv FILE] FILE...
@@ -55,8 +60,12 @@ if [ "$busy" = 1 ]; then
   sleep 0.5
 fi
 median() { sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
-# Each configuration: "binary|backend arguments".
-configs=("$pl|reference")
+# Each configuration: "binary|backend arguments". The second is the
+# reference again, the same binary and arguments as the first: its
+# per-round ratio to the first is the noise floor of this machine in this
+# run (an identical run is this much "slower" or "faster" by chance), the
+# bar a figure must clear to be "beyond noise".
+configs=("$pl|reference" "$pl|reference again")
 for t in $threads; do configs+=("$pl|tbb --threads $t"); done
 for d in $designs; do configs+=("$pl|tbb --tbb-design $d"); done
 if [ "$opencl" = 1 ]; then
@@ -79,9 +88,13 @@ for in in "$@"; do
   # The scene's length: last minus first event time (pltrack info's JSON).
   scene=$("$pl" info "$in" | tr ',' '\n' | awk -F': ' '/"t_first_us"/ {a = $2} /"t_last_us"/ {b = $2} END {printf "%.6f", (b - a) / 1e6}')
   echo "input: $in ($events events, $scene s of scene); load before: $(cut -d' ' -f1-3 /proc/loadavg); core-to-core round trip: $(round_trip)"
+  n=${#configs[@]}
   for r in $(seq "$rounds"); do
-    for k in "${!configs[@]}"; do
-      bin="${configs[$k]%%|*}" args="${configs[$k]#*|}"
+    # Each round starts one configuration later than the one before, so
+    # that no row always runs first, or always right after the same row.
+    for j in $(seq 0 $(( n - 1 ))); do
+      k=$(( (j + r - 1) % n ))
+      bin="${configs[$k]%%|*}" args="${configs[$k]#*|}" args="${args% again}"
       # shellcheck disable=SC2086  # the arguments are several words
       t0=$(date +%s%N)
       /usr/bin/time -f '%e %U %S' -o "$tmp/t" "$bin" track "$in" --preset paper --backend $args --quiet >/dev/null
@@ -92,7 +105,7 @@ for in in "$@"; do
     done
   done
   echo "load after: $(cut -d' ' -f1-3 /proc/loadavg); core-to-core round trip: $(round_trip)"
-  printf '| backend | wall s (median) | wall s (best) | CPU s (median) | M ev/s, median wall | M ev/s, best wall | M ev/s, CPU | real-time factor | vs its reference, per round: median (quartiles) |\n'
+  printf '| backend | wall s (median) | wall s (best) | CPU s (median) | M ev/s, median wall | M ev/s, best wall | M ev/s, CPU | real-time factor | vs its reference, per round: median (quartiles; lowest) |\n'
   printf '|---|---:|---:|---:|---:|---:|---:|---:|---:|\n'
   for k in "${!configs[@]}"; do
     w=$(median <"$tmp/wall.$k") b=$(sort -g "$tmp/wall.$k" | head -1) c=$(median <"$tmp/cpu.$k")
@@ -105,7 +118,7 @@ for in in "$@"; do
     # shellcheck disable=SC2016  # awk's own variables
     read -r vm vq1 vq3 vmin < <(paste "$tmp/wall.$ref" "$tmp/wall.$k" | awk '{print $1 / $2}' | sort -g |
       awk '{v[NR] = $1} END {q3 = int(3 * NR / 4); if (q3 < 1) q3 = 1; printf "%.3f %.3f %.3f %.3f\n", v[int((NR + 1) / 2)], v[int(NR / 4) + 1], v[q3], v[1]}')
-    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v s="$scene" -v name="$name" -v vs="${vm}x ($vq1-$vq3)" \
+    awk -v n="$events" -v w="$w" -v b="$b" -v c="$c" -v s="$scene" -v name="$name" -v vs="${vm}x ($vq1-$vq3; $vmin)" \
       'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %.2f | %s |\n", name, w, b, c, n / w / 1e6, n / b / 1e6, n / c / 1e6, s / w, vs}'
     if [ -n "$tsv" ]; then
       printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$in" "$name" "$events" "$scene" "$w" "$b" "$c" "$vm" "$vq1" "$vq3" "$vmin" >>"$tsv"

@@ -239,20 +239,29 @@ backends_section() {
   auto=$("$pl" track "$work/flight-6s.bin" --quiet --summary /dev/stdout 2>/dev/null | sed -n 's/.*"backend": "\([a-z]*\)".*/\1/p')
   echo "| target | input | measured (this run): median of the per-round ratios (lowest round) | core-to-core round trip before, after | met |"
   echo "|---|---|---|---|---|"
+  # The noise floor: the reference against itself in the same rounds ("reference
+  # again"), its median and lowest round.
+  floor() { echo "$(tsv_field "$1" "reference again" 8)x ($(tsv_field "$1" "reference again" 11)x)"; }
+  # beyond_noise MEDIAN LOWEST FLOOR: never slower than the reference beyond noise
+  # when the median is at least 1.0x and the lowest round at least the lower of
+  # 0.95x and the reference's own lowest round against itself in the same run.
+  beyond_noise() { awk -v m="$1" -v lo="$2" -v f="$3" 'BEGIN {if (f == "" || f > 0.95) f = 0.95; print (m != "" && m + 0 >= 1.0 && lo + 0 >= f) ? "yes" : "no"}'; }
+  echo "| the reference against itself (\`reference again\`): the noise floor of the rows below | each input | $(for in in "$dense" "$work/flight-60s.bin" "$gen4" "$work/apriltag.bin"; do [ -f "$in" ] && printf '%s %s; ' "$(basename "$in" .bin)" "$(floor "$in")"; done | sed 's/; $//') | | |"
   for in in "$dense" "$work/flight-60s.bin" "$gen4"; do
     m=$(tsv_field "$in" "$t2" 8) lo=$(tsv_field "$in" "$t2" 11)
-    echo "| tbb with every thread ($(nproc)), whole process: >= 1.5x the reference, >= 1.0x in every round | $(basename "$in") | ${m:-?}x (${lo:-?}x) | $(trips "$in") | $(met "$m" 1.5) / $(met "$lo" 1.0) |"
+    echo "| tbb with every thread ($(nproc)), whole process: >= 1.5x the reference, >= 1.0x in every round | $(basename "$in") | ${m:-?}x (${lo:-?}x; the reference against itself $(floor "$in")) | $(trips "$in") | $(met "$m" 1.5) / $(met "$lo" 1.0) |"
   done
   for in in "$dense" "$work/flight-60s.bin" "$gen4" "$work/apriltag.bin"; do
     [ -f "$in" ] || continue
-    lo=$(tsv_field "$in" "$t2" 11)
-    echo "| \`--backend auto\` (here: ${auto:-?}, the tbb row) never slower than the reference beyond noise (lowest round >= 0.95x) | $(basename "$in") | lowest round ${lo:-?}x | $(trips "$in") | $(met "$lo" 0.95) |"
+    m=$(tsv_field "$in" "$t2" 8) lo=$(tsv_field "$in" "$t2" 11)
+    echo "| \`--backend auto\` (here: ${auto:-?}, the tbb row) never slower than the reference beyond noise (median >= 1.0x, lowest round >= the reference's own lowest against itself, or 0.95x if that is higher) | $(basename "$in") | ${m:-?}x (${lo:-?}x; the reference against itself $(floor "$in")) | $(trips "$in") | $(beyond_noise "$m" "$lo" "$(tsv_field "$in" "reference again" 11)") |"
   done
   for in in "$dense" "$work/flight-60s.bin"; do
     [ -s "$busy_tsv" ] || break
     m=$(awk -F'\t' -v i="$in" -v b="$t2" '$1 == i && $2 == b {print $8}' "$busy_tsv")
     lo=$(awk -F'\t' -v i="$in" -v b="$t2" '$1 == i && $2 == b {print $11}' "$busy_tsv")
-    echo "| tbb with every thread ($(nproc)) while a busy loop holds a core: never slower than the reference beyond noise (median >= 0.95x) | $(basename "$in") | ${m:-?}x (${lo:-?}x) | $(trips "$in" "$busy_md") (beside the busy loop) | $(met "$m" 0.95) |"
+    bm=$(awk -F'\t' -v i="$in" '$1 == i && $2 == "reference again" {print $8 "x (" $11 "x)"}' "$busy_tsv")
+    echo "| tbb with every thread ($(nproc)) while a busy loop holds a core: never slower than the reference beyond noise (median >= 0.95x) | $(basename "$in") | ${m:-?}x (${lo:-?}x; the reference against itself ${bm:-?}) | $(trips "$in" "$busy_md") (beside the busy loop) | $(met "$m" 0.95) |"
   done
   wa=$(tsv_field "$work/apriltag.bin" opencl 8) wd=$(tsv_field "$dense" opencl 8) wf=$(tsv_field "$work/flight-60s.bin" opencl 8)
   oa=$(awk -F'|' '$2 ~ /apriltag/ {gsub(/ /, "", $7); print $7}' "$work/bench_backends.log" | head -1)
