@@ -14,6 +14,7 @@
 //   end     kEnd
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -44,6 +45,11 @@ constexpr std::uint32_t kMaxText = 1 << 16;
 constexpr const char* kHelperName = "pltrack-hdf5-reader";
 // The helper's exit code when it ran out of memory (its address space is limited).
 constexpr int kExitOutOfMemory = 3;
+// A helper that sends nothing for this long while the reader waits is
+// stopped: libhdf5 looping on a malformed file would otherwise hang the
+// read. Between two chunks of 65536 events a working helper takes
+// milliseconds. $PLTRACK_HDF5_STALL_S overrides it (0: wait for ever).
+constexpr int kDefaultStallSeconds = 60;
 
 // ---- the helper's side ----
 
@@ -71,6 +77,20 @@ std::uint32_t hi(std::uint64_t v) { return static_cast<std::uint32_t>(v >> 32); 
 
 // ---- the reader's side ----
 
+// The stall limit in milliseconds (0: none), from $PLTRACK_HDF5_STALL_S.
+int stall_limit_ms() {
+  const char* env = std::getenv("PLTRACK_HDF5_STALL_S");
+  if (env == nullptr || *env == '\0') return kDefaultStallSeconds * 1000;
+  char* end = nullptr;
+  errno = 0;
+  const long s = std::strtol(env, &end, 10);
+  if (errno != 0 || *end != '\0' || s < 0 || s > 24 * 3600) {
+    throw Hdf5Failure{"byte 0", std::string("PLTRACK_HDF5_STALL_S is \"") + env +
+                                    "\": it must be whole seconds, 0 to 86400 (0: no limit)"};
+  }
+  return static_cast<int>(s) * 1000;
+}
+
 std::string signal_text(int sig) {
   const char* name = ::strsignal(sig);
   return "signal " + std::to_string(sig) + (name ? std::string(", ") + name : std::string());
@@ -79,7 +99,7 @@ std::string signal_text(int sig) {
 class IsolatedColumns final : public Hdf5Columns {
  public:
   // Starts `helper` for `path` and reads its pipe.
-  IsolatedColumns(const std::string& path, const std::string& helper) : helper_(helper) {
+  IsolatedColumns(const std::string& path, const std::string& helper) : helper_(helper), stall_ms_(stall_limit_ms()) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw Hdf5Failure{"byte 0", std::string("cannot make a pipe: ") + std::strerror(errno)};
     read_fd_ = fds[0];
@@ -189,6 +209,16 @@ class IsolatedColumns final : public Hdf5Columns {
   bool read_exact(void* p, std::size_t n) {
     char* c = static_cast<char*>(p);
     while (n > 0) {
+      if (pid_ > 0 && stall_ms_ > 0) {  // a helper: it must send something within the limit
+        pollfd pfd{read_fd_, POLLIN, 0};
+        const int r = ::poll(&pfd, 1, stall_ms_);
+        if (r < 0 && errno == EINTR) continue;
+        if (r == 0) {
+          stalled_ = true;
+          ::kill(pid_, SIGKILL);
+          return false;
+        }
+      }
       const ssize_t k = ::read(read_fd_, c, n);
       if (k < 0 && errno == EINTR) continue;
       if (k <= 0) return false;
@@ -203,7 +233,11 @@ class IsolatedColumns final : public Hdf5Columns {
   Hdf5Failure ended(const std::string& where) {
     const int status = reap();
     std::string why;
-    if (WIFSIGNALED(status)) {
+    if (stalled_) {
+      why = "libhdf5 sent nothing for " + std::to_string(stall_ms_ / 1000) +
+            " s on this file, so the HDF5 reader process was stopped (PLTRACK_HDF5_STALL_S sets the limit): the file "
+            "may be malformed";
+    } else if (WIFSIGNALED(status)) {
       why = "libhdf5 crashed on this file (the HDF5 reader process ended with " + signal_text(WTERMSIG(status)) +
             "): the file is malformed";
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory) {
@@ -231,6 +265,8 @@ class IsolatedColumns final : public Hdf5Columns {
   }
 
   std::string helper_;
+  int stall_ms_ = 0;  // 0: no limit (records from a file, or PLTRACK_HDF5_STALL_S=0)
+  bool stalled_ = false;
   int read_fd_ = -1;
   pid_t pid_ = -1;
   int status_ = 0;

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -420,6 +421,36 @@ TEST(Hdf5Helper, AHelperThatCrashesIsAnErrorNamingTheFile) {
     expect_read_error(d.file("long.h5"), {"byte 0", "sent something unexpected"});
   }
   // And the reader itself is whole afterwards.
+  EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 150000u);
+}
+
+// A helper that sends nothing (libhdf5 looping on a malformed file) is
+// stopped after the stall limit: the read is an error naming the file and
+// the place, not a hang, and no helper is left behind.
+TEST(Hdf5Helper, AHelperThatSendsNothingIsStopped) {
+  TempDir d;
+  const std::string helper = io::find_hdf5_helper();
+  ASSERT_FALSE(helper.empty());
+  write_long_file(d.file("long.h5"), 150000);
+  ScopedEnv limit("PLTRACK_HDF5_STALL_S", "1");
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    ScopedEnv env("PLTRACK_HDF5_HELPER", script(d, "stuck.sh", "exec sleep 120"));
+    expect_read_error(d.file("long.h5"), {"byte 0", "libhdf5 sent nothing for 1 s", "stopped", "PLTRACK_HDF5_STALL_S"});
+  }
+  {
+    // The first chunk through, then nothing.
+    ScopedEnv env("PLTRACK_HDF5_HELPER",
+                  script(d, "late-stuck.sh", "'" + helper + "' \"$1\" | head -c 2200000\nexec sleep 120"));
+    expect_read_error(d.file("long.h5"), {"event 65536", "libhdf5 sent nothing for 1 s"});
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30));
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);  // both helpers were stopped and reaped
+  {
+    ScopedEnv env("PLTRACK_HDF5_STALL_S", "soon");
+    expect_read_error(d.file("long.h5"), {"byte 0", "PLTRACK_HDF5_STALL_S is \"soon\"", "whole seconds"});
+  }
+  // A working helper is not hurried by the limit: 150000 events through.
   EXPECT_EQ(read_all(d.file("long.h5")).events.size(), 150000u);
 }
 
