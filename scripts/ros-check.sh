@@ -92,7 +92,11 @@ pids+=("$node")
 subscribed() { rostopic info "$topic" 2>/dev/null | grep -q pltrack_node && rostopic info /pltrack_node/lines 2>/dev/null | grep -q pltrack_lines_to_csv; }
 wait_for 60 "the node and the recorder" subscribed || { cat "$tmp/node.log" >&2; exit 1; }
 start=$(date +%s.%N)
-rosbag play --quiet --queue=1000000 --topics "$topic" --bags="$bag" >"$tmp/play.log" 2>&1 ||
+# --wait-for-subscribers: rosbag publishes only once the node's connection is
+# up (the master listing the node, which subscribed() waits for, comes
+# earlier); without it, under load, the first messages went to no one (the
+# node's count stopped at 48000 of 50000 once in CI, every thread idle).
+rosbag play --quiet --wait-for-subscribers --queue=1000000 --topics "$topic" --bags="$bag" >"$tmp/play.log" 2>&1 ||
   { cat "$tmp/play.log" >&2; echo "ros-check: rosbag play failed" >&2; exit 1; }
 # Done when the node's count (latched) reaches the topic's events. A count
 # that stops short for 120 s (rosbag play has ended) fails at once, with
